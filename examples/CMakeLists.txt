@@ -1,0 +1,12 @@
+# One short CGAL-style program per public algorithm, named after its header; each is also run as a test.
+file(GLOB example_sources CONFIGURE_DEPENDS *.cpp)
+foreach(source ${example_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(example_${name} ${source})
+  set_target_properties(example_${name} PROPERTIES OUTPUT_NAME ${name} RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/examples)
+  target_link_libraries(example_${name} PRIVATE prominent::prominent prominent_warnings)
+  target_compile_definitions(example_${name} PRIVATE PROMINENT_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/test/data")
+  if(PROMINENT_BUILD_TESTS)
+    add_test(NAME example_${name} COMMAND example_${name})
+  endif()
+endforeach()

@@ -1,0 +1,82 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_IO_MESH_IO_H
+#define PROMINENT_IO_MESH_IO_H
+
+// Mesh input and output for the CLI, the examples and the benchmarks (compiled in src/io/, target
+// prominent::io). Reading never alters the file; writing is atomic (temporary file, then rename) and
+// refuses to overwrite the file that was read.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace prominent::io {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_3 = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point_3>;
+
+/// Thrown for any input or output failure; `what()` is one line naming the file and what is wrong.
+class Mesh_io_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Per-vertex named columns (in vertex order) carried along with a mesh: every computed quantity is one
+/// float column (`"k1"`, `"nx"`, ...), colours are three uchar channels.
+struct Vertex_table {
+  struct Column {
+    std::string name;
+    std::vector<float> values;
+  };
+  std::vector<Column> columns;
+  std::vector<std::array<std::uint8_t, 3>> colors;  ///< empty, or one per vertex (PLY red green blue)
+
+  /// appends a column; returns it.
+  Column& add(std::string name, std::vector<float> values);
+  /// returns the column called `name`, or nullptr.
+  const Column* find(const std::string& name) const;
+};
+
+/// What reading a file did.
+struct Read_report {
+  std::string format;                  ///< "off", "ply-ascii", "ply-binary", "obj", "stl"
+  std::size_t input_points = 0;        ///< as stored in the file
+  std::size_t input_polygons = 0;      ///< as stored in the file (a triangle strip counts its triangles)
+  std::size_t triangulated_polygons = 0;   ///< polygons with more than 3 sides split into triangles
+  bool repaired = false;               ///< the soup was not a valid oriented manifold mesh as stored
+  bool vertex_order_preserved = true;  ///< vertices of the mesh are those of the file, same order
+  std::vector<std::string> repairs;    ///< one human-readable line per repair action and count
+};
+
+/// Options of `read_mesh`.
+struct Read_options {
+  bool allow_repair = true;  ///< false: a soup that needs repair is an error instead
+};
+
+/// reads an OFF, PLY (ASCII or binary; faces as lists or `tristrips`), OBJ or STL file into `mesh`
+/// (triangles only). Vertex properties of a PLY file other than x, y, z (and red green blue) are returned
+/// in `attributes` when given. Throws `Mesh_io_error` on unreadable, truncated or empty files, NaN or
+/// infinite coordinates and out-of-range indices.
+Read_report read_mesh(const std::string& path, Mesh& mesh, Vertex_table* attributes = nullptr,
+                      const Read_options& options = {});
+
+/// Options of `write_mesh`.
+struct Write_options {
+  std::string refuse_path;  ///< a path (typically the input) that must not be overwritten
+};
+
+/// writes `mesh` to `path`, format by extension: `.ply` (binary little-endian, with every column of
+/// `attributes` as a float vertex property and colours as uchar red green blue), `.off`, `.obj`, `.stl`
+/// (geometry only). Atomic: writes `path` + a temporary suffix, then renames. Throws `Mesh_io_error`.
+void write_mesh(const std::string& path, const Mesh& mesh, const Vertex_table& attributes = {},
+                const Write_options& options = {});
+
+}  // namespace prominent::io
+
+#endif  // PROMINENT_IO_MESH_IO_H

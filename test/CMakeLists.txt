@@ -1,0 +1,19 @@
+# One GoogleTest file per public header, all linked into one executable.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
+add_executable(prominent_tests ${test_sources})
+target_link_libraries(prominent_tests PRIVATE prominent_io prominent_surface_mesh prominent_synthetic
+                      prominent_warnings GTest::gtest_main)
+target_precompile_headers(prominent_tests REUSE_FROM prominent_pch)
+target_compile_definitions(prominent_tests PRIVATE
+  PROMINENT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PROMINENT_CLI_PATH="$<TARGET_FILE:prominent_cli>")
+add_dependencies(prominent_tests prominent_cli)
+gtest_discover_tests(prominent_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+
+# A downstream project built against the installed tree: find_package(prominent) must work.
+add_test(NAME downstream_find_package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
