@@ -34,11 +34,11 @@ struct Differential_quantities {
 /// What `estimate_differential_quantities` did.
 struct Differential_quantities_result {
   std::size_t number_of_vertices = 0;
-  std::size_t number_of_widened = 0;    ///< vertices whose neighbourhood had to grow to fit the jet
-  std::size_t number_of_fallbacks = 0;  ///< vertices given the 1-ring normal and zero curvature
+  std::size_t number_of_widened = 0;          ///< vertices whose neighbourhood had to grow to fit the jet
+  std::size_t number_of_fallbacks = 0;        ///< vertices given the 1-ring normal and zero curvature
   std::size_t number_of_ill_conditioned = 0;  ///< fits whose condition number exceeded 1e12
-  double median_edge_length = 0;        ///< l, the mesh scale
-  double neighborhood_radius = 0;       ///< resolved radius (mesh units), 0 when rings were used
+  double median_edge_length = 0;              ///< l, the mesh scale
+  double neighborhood_radius = 0;             ///< resolved radius (mesh units), 0 when rings were used
   int neighborhood_rings = 0;
   int jet_degree = 0;
 };

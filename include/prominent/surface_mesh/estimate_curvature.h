@@ -21,11 +21,11 @@ using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
 /// Settings of `estimate_curvature`, one per named parameter of `estimate_differential_quantities`.
 struct Curvature_settings {
-  int rings = 2;                 ///< k-ring neighbourhood, used when `radius.value <= 0`
-  Length radius{};               ///< connectivity ball of this radius instead of rings
-  int degree = 3;                ///< jet degree, 2 to 4
-  bool use_cgal_svd = false;     ///< CGAL's default `Eigen_svd` traits instead of the faster default
-  int threads = 0;               ///< 0: TBB's choice
+  int rings = 2;                         ///< k-ring neighbourhood, used when `radius.value <= 0`
+  Length radius{};                       ///< connectivity ball of this radius instead of rings
+  int degree = 3;                        ///< jet degree, 2 to 4
+  bool use_cgal_svd = false;             ///< CGAL's default `Eigen_svd` traits instead of the faster default
+  int threads = 0;                       ///< 0: TBB's choice
   std::function<void(double)> progress;  ///< optional, called with the fraction done
 };
 

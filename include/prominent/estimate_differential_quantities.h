@@ -1,0 +1,53 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_ESTIMATE_DIFFERENTIAL_QUANTITIES_H
+#define PROMINENT_ESTIMATE_DIFFERENTIAL_QUANTITIES_H
+
+#include <prominent/differential_quantities.h>
+#include <prominent/internal/differential_quantities_estimator.h>
+#include <prominent/parameters.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+namespace prominent {
+
+/// estimates, for every vertex of `tmesh`, the normal, the principal curvatures and directions and the
+/// third-order coefficients by fitting a jet with `CGAL::Monge_via_jet_fitting` to the vertex and its
+/// neighbourhood (METHOD.md §1), writing a `Differential_quantities<Kernel>` per vertex to `dq_map`.
+/// Conventions (see differential_quantities.h): |k1| >= |k2|; convex-positive curvature sign with respect
+/// to the mesh orientation; (t1, t2, normal) right-handed.
+/// A vertex with too few neighbours for the jet widens its neighbourhood, and failing that gets the
+/// 1-ring normal and zero curvature; both are counted in the result.
+/// \tparam TriangleMesh a model of `FaceListGraph`; triangles only
+/// \tparam VertexDQMap a writable vertex property map with value type `Differential_quantities<Kernel>`
+/// \param np accepts `vertex_point_map`, `geom_traits`, `neighborhood_rings`, `neighborhood_radius`,
+///        `jet_degree`, `svd_traits`, `number_of_threads`, `progress_callback` (see parameters.h)
+/// \pre `2 <= jet_degree <= 4`
+template <typename TriangleMesh, typename VertexDQMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Differential_quantities_result estimate_differential_quantities(
+    const TriangleMesh& tmesh, VertexDQMap dq_map,
+    const NamedParameters& np = CGAL::parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using Geom_traits = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tmesh));
+  const auto svd =
+      choose_parameter(get_parameter(np, internal_np::svd_traits), Normal_equations_svd_traits());
+
+  internal::Differential_quantities_settings settings;
+  settings.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), settings.rings);
+  settings.radius = choose_parameter(get_parameter(np, internal_np::neighborhood_radius), Length{});
+  settings.degree = choose_parameter(get_parameter(np, internal_np::jet_degree), settings.degree);
+  settings.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), settings.threads);
+  settings.progress =
+      choose_parameter(get_parameter(np, internal_np::progress_callback), std::function<void(double)>());
+
+  internal::Differential_quantities_estimator<TriangleMesh, Geom_traits, decltype(svd)> estimator(tmesh, vpm,
+                                                                                                  settings);
+  return estimator.run(dq_map);
+}
+
+}  // namespace prominent
+
+#endif  // PROMINENT_ESTIMATE_DIFFERENTIAL_QUANTITIES_H

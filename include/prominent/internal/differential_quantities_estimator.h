@@ -1,0 +1,189 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_INTERNAL_DIFFERENTIAL_QUANTITIES_ESTIMATOR_H
+#define PROMINENT_INTERNAL_DIFFERENTIAL_QUANTITIES_ESTIMATOR_H
+
+// Per-vertex jet fitting (METHOD.md §1) with CGAL::Monge_via_jet_fitting, and the conversion of CGAL's
+// Monge form to prominent's conventions (METHOD.md §0): CGAL orders the principal curvatures by signed
+// value and counts them positive when the surface bends towards the Monge normal; prominent orders them
+// by magnitude and counts them positive on convex bulges, i.e. k = -k_CGAL once the Monge normal agrees
+// with the mesh's area-weighted normal.
+
+#include <prominent/Normal_equations_svd_traits.h>
+#include <prominent/differential_quantities.h>
+#include <prominent/internal/flat_mesh.h>
+#include <prominent/internal/mesh_scale.h>
+#include <prominent/internal/parallel.h>
+#include <prominent/length.h>
+
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+namespace prominent::internal {
+
+/// how much a neighbourhood too small for the jet may grow: extra rings, or radius factor per step.
+constexpr int maximal_widening_steps = 3;
+constexpr double radius_widening_factor = 1.5;
+/// fits with a condition number above this are counted as ill-conditioned.
+constexpr double ill_conditioned_threshold = 1e12;
+
+struct Differential_quantities_settings {
+  int rings = 2;
+  Length radius{};
+  int degree = 3;
+  int threads = 0;
+  std::function<void(double)> progress;
+};
+
+/// The per-vertex fit in double precision, returned in prominent's conventions.
+struct Local_fit {
+  Eigen::Vector3d normal, t1, t2;
+  double k1 = 0, k2 = 0;
+  std::array<double, 4> b{};
+  bool is_fallback = false;
+  bool is_widened = false;
+  bool is_ill_conditioned = false;
+};
+
+/// returns a unit vector orthogonal to the unit vector `n`.
+inline Eigen::Vector3d any_orthogonal(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d axis = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return n.cross(axis).normalized();
+}
+
+template <typename TriangleMesh, typename GeomTraits, typename SvdTraits>
+class Differential_quantities_estimator {
+  using Local_kernel = CGAL::Simple_cartesian<double>;
+  using Monge_fitting = CGAL::Monge_via_jet_fitting<Local_kernel, Local_kernel, SvdTraits>;
+  using Local_point = Local_kernel::Point_3;
+
+ public:
+  template <typename VertexPointMap>
+  Differential_quantities_estimator(const TriangleMesh& tmesh, VertexPointMap vpm,
+                                    const Differential_quantities_settings& settings)
+      : settings_(settings) {
+    CGAL_precondition(settings.degree >= 2 && settings.degree <= 4);
+    CGAL_precondition(settings.rings >= 1 || settings.radius.value > 0);
+    auto index_map = get(CGAL::dynamic_vertex_property_t<Index>(), tmesh);
+    flat_ = make_flat_mesh(tmesh, vpm, index_map);
+    result_.number_of_vertices = flat_.size();
+    result_.median_edge_length = median_edge_length(tmesh, vpm);
+    result_.jet_degree = settings.degree;
+    if (settings.radius.value > 0)
+      result_.neighborhood_radius = settings.radius.resolve(result_.median_edge_length);
+    else
+      result_.neighborhood_rings = settings.rings;
+  }
+
+  /// fits every vertex and writes the results through `dq_map`.
+  template <typename VertexDQMap>
+  Differential_quantities_result run(VertexDQMap dq_map) {
+    std::vector<Local_fit> fits(flat_.size());
+    Thread_local<Scratch> scratch([this] { return Scratch(flat_.size()); });
+    parallel_for_each_index(flat_.size(), settings_.threads, settings_.progress,
+                            [&](std::size_t i) { fits[i] = fit_vertex(Index(i), scratch.local()); });
+    using Vector_3 = typename GeomTraits::Vector_3;
+    auto to_vector = [](const Eigen::Vector3d& v) { return Vector_3(v.x(), v.y(), v.z()); };
+    for (std::size_t i = 0; i < fits.size(); ++i) {
+      const Local_fit& fit = fits[i];
+      Differential_quantities<GeomTraits> dq;
+      dq.normal = to_vector(fit.normal);
+      dq.t1 = to_vector(fit.t1);
+      dq.t2 = to_vector(fit.t2);
+      dq.k1 = fit.k1;
+      dq.k2 = fit.k2;
+      for (int k = 0; k < 4; ++k) dq.b[k] = fit.b[k];
+      dq.is_fallback = fit.is_fallback;
+      put(dq_map, flat_.vertices[i], dq);
+      result_.number_of_fallbacks += fit.is_fallback;
+      result_.number_of_widened += fit.is_widened;
+      result_.number_of_ill_conditioned += fit.is_ill_conditioned;
+    }
+    return result_;
+  }
+
+ private:
+  struct Scratch {
+    explicit Scratch(std::size_t n) : gatherer(n) {}
+    Neighborhood_gatherer gatherer;
+    std::vector<Index> neighborhood;
+    std::vector<Local_point> points;
+  };
+
+  std::size_t number_of_jet_coefficients() const {
+    return std::size_t((settings_.degree + 1) * (settings_.degree + 2) / 2);
+  }
+
+  void gather(Index i, int step, Scratch& scratch) const {
+    if (result_.neighborhood_radius > 0)
+      scratch.gatherer.gather_ball(flat_, i,
+                                   result_.neighborhood_radius * std::pow(radius_widening_factor, step),
+                                   scratch.neighborhood);
+    else
+      scratch.gatherer.gather_rings(flat_, i, settings_.rings + step, scratch.neighborhood);
+  }
+
+  Local_fit fit_vertex(Index i, Scratch& scratch) const {
+    Local_fit fit;
+    const Eigen::Vector3d mesh_normal = area_weighted_vertex_normal(flat_, i);
+    // a margin over the number of unknowns keeps the least-squares problem overdetermined
+    const std::size_t needed = number_of_jet_coefficients() + 1;
+    int step = 0;
+    for (gather(i, step, scratch); scratch.neighborhood.size() < needed && step < maximal_widening_steps;)
+      gather(i, ++step, scratch);
+    if (scratch.neighborhood.size() < needed || mesh_normal.squaredNorm() == 0) return fallback(mesh_normal);
+    fit.is_widened = step > 0;
+
+    scratch.points.clear();
+    for (Index j : scratch.neighborhood) {
+      const Eigen::Vector3d& p = flat_.points[j];
+      scratch.points.emplace_back(p.x(), p.y(), p.z());
+    }
+    Monge_fitting fitting;
+    const int monge_degree = std::min(settings_.degree, 3);
+    auto form = fitting(scratch.points.begin(), scratch.points.end(), std::size_t(settings_.degree),
+                        std::size_t(monge_degree));
+    form.comply_wrt_given_normal(Local_kernel::Vector_3(mesh_normal.x(), mesh_normal.y(), mesh_normal.z()));
+    fit.is_ill_conditioned = !(fitting.condition_number() < ill_conditioned_threshold);
+
+    auto to_eigen = [](const Local_kernel::Vector_3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); };
+    const Eigen::Vector3d d1 = to_eigen(form.maximal_principal_direction());
+    const Eigen::Vector3d d2 = to_eigen(form.minimal_principal_direction());
+    const double kappa1 = -form.principal_curvatures(0), kappa2 = -form.principal_curvatures(1);
+    std::array<double, 4> cubic{};
+    if (monge_degree >= 3)
+      for (int k = 0; k < 4; ++k) cubic[k] = -form.third_order_coefficients(k);
+    fit.normal = to_eigen(form.normal_direction());
+    if (std::abs(kappa1) >= std::abs(kappa2)) {
+      fit.t1 = d1, fit.t2 = d2, fit.k1 = kappa1, fit.k2 = kappa2, fit.b = cubic;
+    } else {
+      // new frame (x, y) = (Y, -X) of the Monge frame (X, Y): t1 = d2, t2 = normal x d2 = -d1
+      fit.t1 = d2, fit.t2 = -d1, fit.k1 = kappa2, fit.k2 = kappa1;
+      fit.b = {cubic[3], -cubic[2], cubic[1], -cubic[0]};
+    }
+    const bool finite = fit.normal.allFinite() && fit.t1.allFinite() && fit.t2.allFinite() &&
+                        std::isfinite(fit.k1) && std::isfinite(fit.k2);
+    return finite ? fit : fallback(mesh_normal);
+  }
+
+  static Local_fit fallback(const Eigen::Vector3d& mesh_normal) {
+    Local_fit fit;
+    fit.is_fallback = true;
+    fit.normal = mesh_normal.squaredNorm() > 0 ? mesh_normal : Eigen::Vector3d::UnitZ();
+    fit.t1 = any_orthogonal(fit.normal);
+    fit.t2 = fit.normal.cross(fit.t1);
+    return fit;
+  }
+
+  Differential_quantities_settings settings_;
+  Flat_mesh<TriangleMesh> flat_;
+  Differential_quantities_result result_;
+};
+
+}  // namespace prominent::internal
+
+#endif  // PROMINENT_INTERNAL_DIFFERENTIAL_QUANTITIES_ESTIMATOR_H

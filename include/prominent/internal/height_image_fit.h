@@ -1,0 +1,114 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_INTERNAL_HEIGHT_IMAGE_FIT_H
+#define PROMINENT_INTERNAL_HEIGHT_IMAGE_FIT_H
+
+// The local height image of METHOD.md §2: the bivariate cubic
+//   I(x,y) = c0 + g1 x + g2 y + (A x^2 + 2B xy + C y^2)/2 + (a x^3 + 3b x^2 y + 3c x y^2 + d y^3)/6
+// fitted by least squares to points (x, y, h) given in the frame (e1, e2, base normal) of a vertex.
+// Unlike the Monge jet it keeps the slope (g1, g2): the slope across a step is what marks a relief edge.
+// Pure Eigen; no CGAL.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+
+namespace prominent::internal {
+
+/// Coefficients of the height image `I` (METHOD.md §2), in the units of the points it was fitted to.
+struct Height_image {
+  double c0 = 0, g1 = 0, g2 = 0;      ///< value and slope at the origin
+  double A = 0, B = 0, C = 0;         ///< Hessian [[A, B], [B, C]]
+  double a = 0, b = 0, c = 0, d = 0;  ///< third derivatives I_xxx, I_xxy, I_xyy, I_yyy
+
+  /// returns I(x, y).
+  double operator()(double x, double y) const {
+    return c0 + g1 * x + g2 * y + 0.5 * (A * x * x + 2 * B * x * y + C * y * y) +
+           (a * x * x * x + 3 * b * x * x * y + 3 * c * x * y * y + d * y * y * y) / 6;
+  }
+};
+
+/// Outcome of `fit_height_image`.
+struct Height_image_fit {
+  Height_image image;
+  int degree = 0;  ///< 3, or 2 when the cubic was not determined (third derivatives zero); 0: failed
+  double reciprocal_condition = 0;  ///< estimate of 1/cond of the normal equations of the accepted fit
+  bool is_valid() const { return degree > 0; }
+};
+
+/// a cubic fit needs this many points: two more than its 10 unknowns, so that it is overdetermined and a
+/// single point cannot be interpolated exactly.
+constexpr std::size_t minimal_cubic_fit_points = 12;
+/// the same margin for the 6 unknowns of the quadratic fallback.
+constexpr std::size_t minimal_quadratic_fit_points = 8;
+/// normal equations whose estimated reciprocal condition number is below this are rejected: with
+/// coordinates of order 1, their solution would lose more than ~6 of double's 16 digits.
+constexpr double minimal_reciprocal_condition = 1e-10;
+
+/// fits the height image to the `n` points `points[k] = (x, y, h)` by least squares, through normal
+/// equations (fixed size, no allocation).
+/// For a well-conditioned system, express the points in units where the neighbourhood has radius ~1.
+/// Falls back to a quadratic when there are too few points or the cubic is ill-conditioned, and fails
+/// (degree 0) when the quadratic is too.
+inline Height_image_fit fit_height_image(const Eigen::Vector3d* points, std::size_t n) {
+  using Matrix10 = Eigen::Matrix<double, 10, 10>;
+  using Vector10 = Eigen::Matrix<double, 10, 1>;
+  // monomials 1, x, y, x^2, xy, y^2, x^3, x^2 y, x y^2, y^3: the quadratic fit is the leading 6x6 block
+  Matrix10 normal = Matrix10::Zero();
+  Vector10 rhs = Vector10::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = points[k].x(), y = points[k].y(), h = points[k].z();
+    Vector10 m;
+    m << 1, x, y, x * x, x * y, y * y, x * x * x, x * x * y, x * y * y, y * y * y;
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(m);
+    rhs += h * m;
+  }
+
+  Height_image_fit fit;
+  if (n >= minimal_cubic_fit_points) {
+    const Eigen::LDLT<Matrix10, Eigen::Lower> ldlt(normal);
+    const double rcond = ldlt.info() == Eigen::Success ? ldlt.rcond() : 0.;
+    if (rcond >= minimal_reciprocal_condition) {
+      const Vector10 s = ldlt.solve(rhs);
+      if (s.allFinite()) {
+        fit.degree = 3;
+        fit.reciprocal_condition = rcond;
+        fit.image =
+            Height_image{s[0], s[1], s[2], 2 * s[3], s[4], 2 * s[5], 6 * s[6], 2 * s[7], 2 * s[8], 6 * s[9]};
+        return fit;
+      }
+    }
+  }
+  if (n >= minimal_quadratic_fit_points) {
+    using Matrix6 = Eigen::Matrix<double, 6, 6>;
+    const Eigen::LDLT<Matrix6, Eigen::Lower> ldlt(Matrix6(normal.topLeftCorner<6, 6>()));
+    const double rcond = ldlt.info() == Eigen::Success ? ldlt.rcond() : 0.;
+    if (rcond >= minimal_reciprocal_condition) {
+      const Eigen::Matrix<double, 6, 1> s = ldlt.solve(rhs.head<6>());
+      if (s.allFinite()) {
+        fit.degree = 2;
+        fit.reciprocal_condition = rcond;
+        fit.image = Height_image{s[0], s[1], s[2], 2 * s[3], s[4], 2 * s[5]};
+        return fit;
+      }
+    }
+  }
+  return fit;
+}
+
+/// returns the normal curvature at the origin of the graph h = I(x, y), in the tangent direction that
+/// projects onto the unit in-plane direction (cos phi, sin phi); convex-positive: positive where the
+/// graph bends away from its upward normal (a bump), negative in a trough.
+inline double normal_curvature(const Height_image& image, double phi) {
+  const double cs = std::cos(phi), sn = std::sin(phi);
+  const double slope = image.g1 * cs + image.g2 * sn;
+  const double second = image.A * cs * cs + 2 * image.B * cs * sn + image.C * sn * sn;
+  const double metric = std::sqrt(1 + image.g1 * image.g1 + image.g2 * image.g2);
+  // second fundamental form (v^T H v)/metric over the first fundamental form 1 + slope^2
+  return -second / (metric * (1 + slope * slope));
+}
+
+}  // namespace prominent::internal
+
+#endif  // PROMINENT_INTERNAL_HEIGHT_IMAGE_FIT_H

@@ -1,0 +1,204 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_INTERNAL_STEP_EDGE_FIT_H
+#define PROMINENT_INTERNAL_STEP_EDGE_FIT_H
+
+// The best step edge of a height image (METHOD.md §3; the relief direction of Kolomenkin et al., IJCV
+// 2011, §3, after their CVPR 2009 relief edges): a step edge varies only across the edge, so for a
+// direction n = (cos phi, sin phi) the height image I is approximated on the disk |(x,y)| <= R by the
+// 1-D cubic E(t) = e0 + e1 t + e2 t^2 + e3 t^3, t = <(x,y), n>, in L2. The best phi leaves the smallest
+// residual. Pure Eigen; no CGAL.
+//
+// The closed form, and the energy convention it uses (derivation, checked against a numerical
+// least-squares fit in test/compute_relief_directions_test.cpp). In the frame (t, s) = (<x,n>, <x,m>),
+// m = n rotated by +90 degrees, I keeps its form with rotated coefficients g_n, g_m, A', B', C', a', b',
+// c', d' (a' = C(n,n,n), b' = C(n,n,m), c' = C(n,m,m), d' = C(m,m,m)). The disk is symmetric in s, so
+// every term odd in s is orthogonal to all functions of t, and the mean of s^2 over the chord at t is
+// (R^2 - t^2)/3, a polynomial in t: the L2 projection of I on the cubics in t is therefore exact,
+//   E(t) = c0 + C'R^2/6 + (g_n + c'R^2/6) t + (A' - C'/3) t^2/2 + (a' - c') t^3/6.
+// With this E, METHOD.md's printed formulas hold as they stand:
+//   E_tot = int_disk (I - c0)^2,   Q(phi) = int_disk (E - c0)^2,   E_tot - Q(phi) = int_disk (I - E)^2,
+// the last because c0 lies in the space projected on. So E_tot and Q are measured from c0 (the value at
+// the centre), not from the mean; they still differ by exactly the residual. The relative residual is
+// taken against the variance int_disk (I - mean I)^2 = E_tot - pi R^6 (A + C)^2 / 64 instead of E_tot:
+// the residual can only be compared with what a constant leaves unexplained (a paraboloid gives 2/3
+// against the variance but a misleading 1/6 against E_tot).
+
+#include <prominent/internal/height_image_fit.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace prominent::internal {
+
+/// phi is sampled at this many angles over its period pi (1 degree) before the local refinement.
+constexpr int step_direction_samples = 180;
+/// golden-section steps of the refinement around the best sample: they shrink the 2-degree bracket
+/// below 1e-9 rad, far below any angle the applications can tell apart.
+constexpr int step_direction_refinement_steps = 40;
+/// a height image whose variance over the unit disk is below this (an RMS height below ~1e-10 R) is
+/// flat to rounding: it has no step, its relative residual is 1.
+constexpr double flat_variance_threshold = 1e-20;
+
+/// The height image in the rotated frame (t, s) of the direction (cs, sn).
+struct Rotated_height_image {
+  double g_n, g_m;            ///< slope along n and along m
+  double A_n, B_nm, C_m;      ///< Hessian H(n,n), H(n,m), H(m,m)
+  double a_n, b_n, c_n, d_n;  ///< C(n,n,n), C(n,n,m), C(n,m,m), C(m,m,m)
+};
+
+/// returns the coefficients of `image` in the frame n = (cs, sn), m = (-sn, cs).
+inline Rotated_height_image rotate(const Height_image& image, double cs, double sn) {
+  const Height_image& I = image;
+  Rotated_height_image r;
+  r.g_n = I.g1 * cs + I.g2 * sn;
+  r.g_m = -I.g1 * sn + I.g2 * cs;
+  r.A_n = I.A * cs * cs + 2 * I.B * cs * sn + I.C * sn * sn;
+  r.B_nm = (I.C - I.A) * cs * sn + I.B * (cs * cs - sn * sn);
+  r.C_m = I.A + I.C - r.A_n;
+  r.a_n = I.a * cs * cs * cs + 3 * I.b * cs * cs * sn + 3 * I.c * cs * sn * sn + I.d * sn * sn * sn;
+  r.b_n = -I.a * cs * cs * sn + I.b * (cs * cs * cs - 2 * cs * sn * sn) +
+          I.c * (2 * cs * cs * sn - sn * sn * sn) + I.d * cs * sn * sn;
+  r.c_n = I.a * cs * sn * sn + I.b * (sn * sn * sn - 2 * cs * cs * sn) +
+          I.c * (cs * cs * cs - 2 * cs * sn * sn) + I.d * cs * cs * sn;
+  r.d_n = -I.a * sn * sn * sn + 3 * I.b * cs * sn * sn - 3 * I.c * cs * cs * sn + I.d * cs * cs * cs;
+  return r;
+}
+
+/// returns Q(phi) = int_disk (E - c0)^2, the energy explained by the best 1-D cubic across (cs, sn) on
+/// the disk of radius `R` (METHOD.md §3).
+inline double explained_energy(const Height_image& image, double R, double cs, double sn) {
+  const Rotated_height_image r = rotate(image, cs, sn);
+  const double R2 = R * R, R4 = R2 * R2, R6 = R4 * R2;
+  const double odd = r.g_n * r.g_n / 4 + r.g_n * R2 * (r.a_n + r.c_n) / 24 +
+                     R4 * (5 * r.a_n * r.a_n + 6 * r.a_n * r.c_n + 5 * r.c_n * r.c_n) / 2304;
+  const double even = r.A_n * r.A_n / 32 + r.A_n * r.C_m / 48 + 5 * r.C_m * r.C_m / 288;
+  return M_PI * (R4 * odd + R6 * even);
+}
+
+/// returns E_tot = int_disk (I - c0)^2 over the disk of radius `R` (METHOD.md §3).
+inline double total_energy(const Height_image& image, double R) {
+  const Height_image& I = image;
+  const double R2 = R * R, R4 = R2 * R2, R6 = R4 * R2, R8 = R4 * R4;
+  return M_PI * (R4 * (I.g1 * I.g1 + I.g2 * I.g2) / 4 + R6 * (I.g1 * (I.a + I.c) + I.g2 * (I.b + I.d)) / 24 +
+                 R8 *
+                     (5 * I.a * I.a + 9 * I.b * I.b + 9 * I.c * I.c + 5 * I.d * I.d + 6 * I.a * I.c +
+                      6 * I.b * I.d) /
+                     2304 +
+                 R6 * (I.A * I.A / 32 + I.B * I.B / 24 + I.C * I.C / 32 + I.A * I.C / 48));
+}
+
+/// returns int_disk (I - mean I)^2 over the disk of radius `R`: E_tot less what a constant explains.
+inline double variance_energy(const Height_image& image, double R) {
+  const double R2 = R * R, trace = image.A + image.C;
+  return std::max(0., total_energy(image, R) - M_PI * R2 * R2 * R2 * trace * trace / 64);
+}
+
+/// returns the coefficients e0..e3 of the best 1-D cubic E(t) across (cs, sn) on the disk of radius `R`.
+inline std::array<double, 4> step_profile(const Height_image& image, double R, double cs, double sn) {
+  const Rotated_height_image r = rotate(image, cs, sn);
+  const double R2 = R * R;
+  return {image.c0 + r.C_m * R2 / 6, r.g_n + r.c_n * R2 / 6, (r.A_n - r.C_m / 3) / 2, (r.a_n - r.c_n) / 6};
+}
+
+/// The best step edge of a height image on a disk.
+struct Step_edge_fit {
+  double angle = 0;                 ///< direction across the step, radians in [0, 2 pi), oriented uphill
+  std::array<double, 4> profile{};  ///< e0..e3 of E(t), t along the oriented direction
+  double explained_energy = 0;      ///< Q at the best direction
+  double total_energy = 0;          ///< E_tot = int (I - c0)^2
+  double variance = 0;              ///< int (I - mean I)^2
+  double residual = 0;              ///< E_tot - Q = int (I - E)^2 at the best direction
+  double relative_residual = 1;     ///< residual / variance in [0, 1]; 1 for a flat image
+  double slope = 0;                 ///< E'(0), the slope across the step at the centre
+  double height_variation = 0;      ///< max - min of E over [-R, R]: the step's strength
+};
+
+/// returns max - min of the cubic e0 + e1 t + e2 t^2 + e3 t^3 over [-R, R].
+inline double cubic_range(const std::array<double, 4>& e, double R) {
+  auto value = [&](double t) { return e[0] + t * (e[1] + t * (e[2] + t * e[3])); };
+  double low = std::min(value(-R), value(R)), high = std::max(value(-R), value(R));
+  auto consider = [&](double t) {
+    if (std::abs(t) < R) low = std::min(low, value(t)), high = std::max(high, value(t));
+  };
+  // critical points: roots of e1 + 2 e2 t + 3 e3 t^2
+  const double qa = 3 * e[3], qb = 2 * e[2], qc = e[1];
+  if (qa == 0) {
+    if (qb != 0) consider(-qc / qb);
+  } else {
+    const double discriminant = qb * qb - 4 * qa * qc;
+    if (discriminant >= 0) {
+      // the numerically stable pair of roots
+      const double q = -0.5 * (qb + std::copysign(std::sqrt(discriminant), qb));
+      consider(q / qa);
+      if (q != 0) consider(qc / q);
+    }
+  }
+  return high - low;
+}
+
+/// finds the direction phi maximising the explained energy Q (period pi): samples every degree, refines
+/// the best sample by golden section, and orients the result uphill (E(R) >= E(-R)).
+inline Step_edge_fit fit_step_edge(const Height_image& image, double R) {
+  struct Direction_table {
+    std::array<double, step_direction_samples> cs, sn;
+    Direction_table() {
+      for (int k = 0; k < step_direction_samples; ++k)
+        cs[k] = std::cos(M_PI * k / step_direction_samples),
+        sn[k] = std::sin(M_PI * k / step_direction_samples);
+    }
+  };
+  static const Direction_table table;
+
+  int best = 0;
+  double best_energy = -1;
+  for (int k = 0; k < step_direction_samples; ++k) {
+    const double energy = explained_energy(image, R, table.cs[k], table.sn[k]);
+    if (energy > best_energy) best_energy = energy, best = k;
+  }
+  auto energy_at = [&](double phi) { return explained_energy(image, R, std::cos(phi), std::sin(phi)); };
+  const double spacing = M_PI / step_direction_samples;
+  const double inverse_golden = (std::sqrt(5.) - 1) / 2;
+  double low = spacing * (best - 1), high = spacing * (best + 1);
+  double left = high - inverse_golden * (high - low), right = low + inverse_golden * (high - low);
+  double left_energy = energy_at(left), right_energy = energy_at(right);
+  for (int step = 0; step < step_direction_refinement_steps; ++step) {
+    if (left_energy >= right_energy) {
+      high = right, right = left, right_energy = left_energy;
+      left = high - inverse_golden * (high - low), left_energy = energy_at(left);
+    } else {
+      low = left, left = right, left_energy = right_energy;
+      right = low + inverse_golden * (high - low), right_energy = energy_at(right);
+    }
+  }
+  double phi = 0.5 * (low + high);
+  double cs = std::cos(phi), sn = std::sin(phi);
+  Step_edge_fit fit;
+  fit.explained_energy = explained_energy(image, R, cs, sn);
+  if (fit.explained_energy < best_energy) {  // the refinement cannot lose, but keep the sample if it did
+    phi = spacing * best, cs = table.cs[best], sn = table.sn[best];
+    fit.explained_energy = best_energy;
+  }
+
+  fit.profile = step_profile(image, R, cs, sn);
+  // uphill: the profile rises over the disk, E(R) - E(-R) = 2 R (e1 + e3 R^2) >= 0
+  if (fit.profile[1] + fit.profile[3] * R * R < 0) {
+    phi += M_PI;
+    fit.profile[1] = -fit.profile[1], fit.profile[3] = -fit.profile[3];
+  }
+  fit.angle = std::fmod(phi + 2 * M_PI, 2 * M_PI);
+  fit.total_energy = total_energy(image, R);
+  fit.variance = variance_energy(image, R);
+  fit.residual = std::max(0., fit.total_energy - fit.explained_energy);
+  const double unit_disk_scale = R * R * R * R;  // the variance of heights ~R over a disk of radius R
+  fit.relative_residual = fit.variance > flat_variance_threshold * unit_disk_scale
+                              ? std::clamp(fit.residual / fit.variance, 0., 1.)
+                              : 1.;
+  fit.slope = fit.profile[1];
+  fit.height_variation = cubic_range(fit.profile, R);
+  return fit;
+}
+
+}  // namespace prominent::internal
+
+#endif  // PROMINENT_INTERNAL_STEP_EDGE_FIT_H
