@@ -8,6 +8,9 @@
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <functional>
+#include <type_traits>
+
 namespace prominent {
 
 /// estimates, for every vertex of `tmesh`, the normal, the principal curvatures and directions and the
@@ -43,8 +46,9 @@ Differential_quantities_result estimate_differential_quantities(
   settings.progress =
       choose_parameter(get_parameter(np, internal_np::progress_callback), std::function<void(double)>());
 
-  internal::Differential_quantities_estimator<TriangleMesh, Geom_traits, decltype(svd)> estimator(tmesh, vpm,
-                                                                                                  settings);
+  using Svd_traits = std::decay_t<decltype(svd)>;
+  internal::Differential_quantities_estimator<TriangleMesh, Geom_traits, Svd_traits> estimator(tmesh, vpm,
+                                                                                               settings);
   return estimator.run(dq_map);
 }
 
