@@ -36,6 +36,38 @@ enum progress_callback_t { progress_callback };
 
 // ---- prominent field (compute_prominent_field.h and its parts) ----
 // (tags of the field issue are added here)
+// -- field block: base normals and relief directions (compute_base_normals.h, compute_relief_directions.h)
+/// the Gaussian scale sigma_b of the base normals (METHOD.md §2), a `Length`; faces are gathered by
+/// connectivity within 2 sigma_b; default `edge_lengths(6)`.
+enum base_scale_t { base_scale };
+/// input: a readable vertex property map of base normals (`Vector_3`, oriented like the surface normals);
+/// computed with `compute_base_normals` when absent.
+enum base_normal_map_t { base_normal_map };
+/// the radius R of the local height image and of the step-edge disk (METHOD.md §2-3), a `Length`;
+/// neighbours are gathered by connectivity within it; default `edge_lengths(2.5)`.
+enum fit_radius_t { fit_radius };
+/// output: a writable vertex property map receiving the relative step-edge residual eps_r in [0, 1]
+/// (`FT`; 0 for a perfect step, 1 where there is no relief or the fit failed).
+enum relief_residual_map_t { relief_residual_map };
+/// output: a writable vertex property map receiving the step strength (`FT`, mesh units): the height
+/// variation of the best step profile across the disk of radius R; 0 where the fit failed.
+enum relief_strength_map_t { relief_strength_map };
+/// output: a writable vertex property map receiving the normal curvature kappa(g) of the fitted height
+/// image in the relief direction (`FT`, convex-positive); relief edges are its zero crossings.
+enum relief_curvature_map_t { relief_curvature_map };
+// -- end of field block: base normals and relief directions
+// -- field block: the smooth field (compute_smooth_field.h)
+/// `prominent::Field_representation::line` (default, doubled angle) or `::vector` (the paper's).
+enum field_representation_t { field_representation };
+/// `prominent::Field_solver::conjugate_gradient` (default) or `::direct`.
+enum field_solver_t { field_solver };
+/// 0 (default): constrained vertices keep their direction exactly (Dirichlet); lambda > 0: soft
+/// constraints weighted lambda * beta relative to the smoothness term.
+enum constraint_weight_t { constraint_weight };
+/// relative residual at which the iterative field solver stops; default 1e-7. The iteration limit is
+/// CGAL's `number_of_iterations` (default 5000).
+enum solver_tolerance_t { solver_tolerance };
+// -- end of field block: the smooth field
 
 }  // namespace internal_np
 
@@ -51,12 +83,74 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
     return Named_parameters<K, NewTag, self>(k, *this);
   }
 
-  template <typename K> auto neighborhood_rings(const K& k) const { return add<internal_np::neighborhood_rings_t>(k); }
-  template <typename K> auto neighborhood_radius(const K& k) const { return add<internal_np::neighborhood_radius_t>(k); }
-  template <typename K> auto jet_degree(const K& k) const { return add<internal_np::jet_degree_t>(k); }
-  template <typename K> auto svd_traits(const K& k) const { return add<internal_np::svd_traits_t>(k); }
-  template <typename K> auto number_of_threads(const K& k) const { return add<internal_np::number_of_threads_t>(k); }
-  template <typename K> auto progress_callback(const K& k) const { return add<internal_np::progress_callback_t>(k); }
+  template <typename K>
+  auto neighborhood_rings(const K& k) const {
+    return add<internal_np::neighborhood_rings_t>(k);
+  }
+  template <typename K>
+  auto neighborhood_radius(const K& k) const {
+    return add<internal_np::neighborhood_radius_t>(k);
+  }
+  template <typename K>
+  auto jet_degree(const K& k) const {
+    return add<internal_np::jet_degree_t>(k);
+  }
+  template <typename K>
+  auto svd_traits(const K& k) const {
+    return add<internal_np::svd_traits_t>(k);
+  }
+  template <typename K>
+  auto number_of_threads(const K& k) const {
+    return add<internal_np::number_of_threads_t>(k);
+  }
+  template <typename K>
+  auto progress_callback(const K& k) const {
+    return add<internal_np::progress_callback_t>(k);
+  }
+  // -- field block: base normals and relief directions
+  template <typename K>
+  auto base_scale(const K& k) const {
+    return add<internal_np::base_scale_t>(k);
+  }
+  template <typename K>
+  auto base_normal_map(const K& k) const {
+    return add<internal_np::base_normal_map_t>(k);
+  }
+  template <typename K>
+  auto fit_radius(const K& k) const {
+    return add<internal_np::fit_radius_t>(k);
+  }
+  template <typename K>
+  auto relief_residual_map(const K& k) const {
+    return add<internal_np::relief_residual_map_t>(k);
+  }
+  template <typename K>
+  auto relief_strength_map(const K& k) const {
+    return add<internal_np::relief_strength_map_t>(k);
+  }
+  template <typename K>
+  auto relief_curvature_map(const K& k) const {
+    return add<internal_np::relief_curvature_map_t>(k);
+  }
+  // -- end of field block
+  // -- field block: the smooth field
+  template <typename K>
+  auto field_representation(const K& k) const {
+    return add<internal_np::field_representation_t>(k);
+  }
+  template <typename K>
+  auto field_solver(const K& k) const {
+    return add<internal_np::field_solver_t>(k);
+  }
+  template <typename K>
+  auto constraint_weight(const K& k) const {
+    return add<internal_np::constraint_weight_t>(k);
+  }
+  template <typename K>
+  auto solver_tolerance(const K& k) const {
+    return add<internal_np::solver_tolerance_t>(k);
+  }
+  // -- end of field block: the smooth field
 };
 
 namespace internal {
@@ -81,6 +175,20 @@ inline constexpr internal::Parameter_name<internal_np::jet_degree_t> jet_degree{
 inline constexpr internal::Parameter_name<internal_np::svd_traits_t> svd_traits{};
 inline constexpr internal::Parameter_name<internal_np::number_of_threads_t> number_of_threads{};
 inline constexpr internal::Parameter_name<internal_np::progress_callback_t> progress_callback{};
+// -- field block: base normals and relief directions
+inline constexpr internal::Parameter_name<internal_np::base_scale_t> base_scale{};
+inline constexpr internal::Parameter_name<internal_np::base_normal_map_t> base_normal_map{};
+inline constexpr internal::Parameter_name<internal_np::fit_radius_t> fit_radius{};
+inline constexpr internal::Parameter_name<internal_np::relief_residual_map_t> relief_residual_map{};
+inline constexpr internal::Parameter_name<internal_np::relief_strength_map_t> relief_strength_map{};
+inline constexpr internal::Parameter_name<internal_np::relief_curvature_map_t> relief_curvature_map{};
+// -- end of field block
+// -- field block: the smooth field
+inline constexpr internal::Parameter_name<internal_np::field_representation_t> field_representation{};
+inline constexpr internal::Parameter_name<internal_np::field_solver_t> field_solver{};
+inline constexpr internal::Parameter_name<internal_np::constraint_weight_t> constraint_weight{};
+inline constexpr internal::Parameter_name<internal_np::solver_tolerance_t> solver_tolerance{};
+// -- end of field block: the smooth field
 }  // namespace parameters
 
 }  // namespace prominent

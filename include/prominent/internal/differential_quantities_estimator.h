@@ -13,6 +13,7 @@
 #include <prominent/internal/flat_mesh.h>
 #include <prominent/internal/mesh_scale.h>
 #include <prominent/internal/parallel.h>
+#include <prominent/internal/tangent_frame.h>
 #include <prominent/length.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
@@ -48,12 +49,6 @@ struct Local_fit {
   bool is_widened = false;
   bool is_ill_conditioned = false;
 };
-
-/// returns a unit vector orthogonal to the unit vector `n`.
-inline Eigen::Vector3d any_orthogonal(const Eigen::Vector3d& n) {
-  const Eigen::Vector3d axis = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  return n.cross(axis).normalized();
-}
 
 template <typename TriangleMesh, typename GeomTraits, typename SvdTraits>
 class Differential_quantities_estimator {
