@@ -16,7 +16,8 @@
 #include <prominent/internal/tangent_frame.h>
 #include <prominent/length.h>
 
-#include <CGAL/Monge_via_jet_fitting.h>
+#include <prominent/internal/jet_fitting.h>
+
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/properties.h>
 
@@ -53,7 +54,6 @@ struct Local_fit {
 template <typename TriangleMesh, typename GeomTraits, typename SvdTraits>
 class Differential_quantities_estimator {
   using Local_kernel = CGAL::Simple_cartesian<double>;
-  using Monge_fitting = CGAL::Monge_via_jet_fitting<Local_kernel, Local_kernel, SvdTraits>;
   using Local_point = Local_kernel::Point_3;
 
  public:
@@ -107,6 +107,7 @@ class Differential_quantities_estimator {
     Neighborhood_gatherer gatherer;
     std::vector<Index> neighborhood;
     std::vector<Local_point> points;
+    Jet_fitting<SvdTraits> fitting;
   };
 
   std::size_t number_of_jet_coefficients() const {
@@ -138,10 +139,10 @@ class Differential_quantities_estimator {
       const Eigen::Vector3d& p = flat_.points[j];
       scratch.points.emplace_back(p.x(), p.y(), p.z());
     }
-    Monge_fitting fitting;
+    Jet_fitting<SvdTraits>& fitting = scratch.fitting;
     const int monge_degree = std::min(settings_.degree, 3);
-    auto form = fitting(scratch.points.begin(), scratch.points.end(), std::size_t(settings_.degree),
-                        std::size_t(monge_degree));
+    auto form = fitting.fit(scratch.points.begin(), scratch.points.end(), std::size_t(settings_.degree),
+                            std::size_t(monge_degree));
     form.comply_wrt_given_normal(Local_kernel::Vector_3(mesh_normal.x(), mesh_normal.y(), mesh_normal.z()));
     fit.is_ill_conditioned = !(fitting.condition_number() < ill_conditioned_threshold);
 
