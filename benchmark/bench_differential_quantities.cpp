@@ -56,8 +56,7 @@ void plain_cgal_jet_fitting(benchmark::State& state) {
   const Mesh& mesh = relief_mesh(std::size_t(state.range(0)));
   using Local_kernel = CGAL::Simple_cartesian<double>;
   const auto flat = prominent::internal::make_flat_mesh(
-      mesh, mesh.points(),
-      mesh.add_property_map<Mesh::Vertex_index, prominent::internal::Index>("v:bench_index").first);
+      mesh, mesh.points(), get(CGAL::dynamic_vertex_property_t<prominent::internal::Index>(), mesh));
   prominent::internal::Neighborhood_gatherer gatherer(flat.size());
   std::vector<prominent::internal::Index> ring;
   std::vector<Local_kernel::Point_3> points;
