@@ -68,6 +68,28 @@ enum constraint_weight_t { constraint_weight };
 /// CGAL's `number_of_iterations` (default 5000).
 enum solver_tolerance_t { solver_tolerance };
 // -- end of field block: the smooth field
+// -- field block: the whole chain (compute_prominent_field.h); every map given to the chain is an output
+/// output: `Differential_quantities<Kernel>` per vertex (estimate_differential_quantities.h).
+enum differential_quantities_map_t { differential_quantities_map };
+/// output: the relief direction g per vertex (`Vector_3`, compute_relief_directions.h).
+enum relief_direction_map_t { relief_direction_map };
+/// output: alpha of Eq. 2 per vertex (`FT`).
+enum alpha_map_t { alpha_map };
+/// output: beta of Eq. 4 per vertex (`FT`, 0 or 1).
+enum beta_map_t { beta_map };
+/// output: the prominent direction on features r of Eq. 2 per vertex (`Vector_3`, unit).
+enum feature_direction_map_t { feature_direction_map };
+/// output: the normal curvature along the prominent direction, k1<s,t1>^2 + k2<s,t2>^2 (`FT`).
+enum prominent_curvature_map_t { prominent_curvature_map };
+/// c_kappa of Eq. 2 and 4: curvatures below c_kappa / l count as flat; default in compute_prominent_field.h.
+enum curvature_threshold_t { curvature_threshold };
+/// the step-edge test of Eq. 4 passes below this relative residual eps_r in [0, 1].
+enum residual_threshold_t { residual_threshold };
+/// ... and above this step strength (a `Length`: the height variation of the fitted step).
+enum strength_threshold_t { strength_threshold };
+/// the paper's literal step test instead: absolute residual below theta / l with theta this value.
+enum literal_edge_threshold_t { literal_edge_threshold };
+// -- end of field block: the whole chain
 
 }  // namespace internal_np
 
@@ -151,6 +173,48 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
     return add<internal_np::solver_tolerance_t>(k);
   }
   // -- end of field block: the smooth field
+  // -- field block: the whole chain
+  template <typename K>
+  auto differential_quantities_map(const K& k) const {
+    return add<internal_np::differential_quantities_map_t>(k);
+  }
+  template <typename K>
+  auto relief_direction_map(const K& k) const {
+    return add<internal_np::relief_direction_map_t>(k);
+  }
+  template <typename K>
+  auto alpha_map(const K& k) const {
+    return add<internal_np::alpha_map_t>(k);
+  }
+  template <typename K>
+  auto beta_map(const K& k) const {
+    return add<internal_np::beta_map_t>(k);
+  }
+  template <typename K>
+  auto feature_direction_map(const K& k) const {
+    return add<internal_np::feature_direction_map_t>(k);
+  }
+  template <typename K>
+  auto prominent_curvature_map(const K& k) const {
+    return add<internal_np::prominent_curvature_map_t>(k);
+  }
+  template <typename K>
+  auto curvature_threshold(const K& k) const {
+    return add<internal_np::curvature_threshold_t>(k);
+  }
+  template <typename K>
+  auto residual_threshold(const K& k) const {
+    return add<internal_np::residual_threshold_t>(k);
+  }
+  template <typename K>
+  auto strength_threshold(const K& k) const {
+    return add<internal_np::strength_threshold_t>(k);
+  }
+  template <typename K>
+  auto literal_edge_threshold(const K& k) const {
+    return add<internal_np::literal_edge_threshold_t>(k);
+  }
+  // -- end of field block: the whole chain
 };
 
 namespace internal {
@@ -189,6 +253,18 @@ inline constexpr internal::Parameter_name<internal_np::field_solver_t> field_sol
 inline constexpr internal::Parameter_name<internal_np::constraint_weight_t> constraint_weight{};
 inline constexpr internal::Parameter_name<internal_np::solver_tolerance_t> solver_tolerance{};
 // -- end of field block: the smooth field
+// -- field block: the whole chain
+inline constexpr internal::Parameter_name<internal_np::differential_quantities_map_t> differential_quantities_map{};
+inline constexpr internal::Parameter_name<internal_np::relief_direction_map_t> relief_direction_map{};
+inline constexpr internal::Parameter_name<internal_np::alpha_map_t> alpha_map{};
+inline constexpr internal::Parameter_name<internal_np::beta_map_t> beta_map{};
+inline constexpr internal::Parameter_name<internal_np::feature_direction_map_t> feature_direction_map{};
+inline constexpr internal::Parameter_name<internal_np::prominent_curvature_map_t> prominent_curvature_map{};
+inline constexpr internal::Parameter_name<internal_np::curvature_threshold_t> curvature_threshold{};
+inline constexpr internal::Parameter_name<internal_np::residual_threshold_t> residual_threshold{};
+inline constexpr internal::Parameter_name<internal_np::strength_threshold_t> strength_threshold{};
+inline constexpr internal::Parameter_name<internal_np::literal_edge_threshold_t> literal_edge_threshold{};
+// -- end of field block: the whole chain
 }  // namespace parameters
 
 }  // namespace prominent
