@@ -36,9 +36,12 @@ namespace internal {
 
 /// defaults of the feature tests (METHOD.md §4), chosen with benchmark/RESULTS.md's field sweep.
 /// c_kappa: the paper's 3 (a radius of a third of an edge) would hold almost nowhere.
-constexpr double default_curvature_threshold = 0.2;
+constexpr double default_curvature_threshold = 1.0;
 constexpr double default_residual_threshold = 0.5;
 constexpr double default_strength_threshold_factor = 1.0;  ///< in units of l
+
+/// soft constraints (METHOD.md §5) let the smoothness term average the noise of r along features.
+constexpr double default_constraint_weight = 0.1;
 
 /// The whole chain of the prominent field, each part through its public algorithm.
 template <typename TriangleMesh, typename GeomTraits>

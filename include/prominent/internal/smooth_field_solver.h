@@ -11,6 +11,7 @@
 // lambda sum_p beta_p |z_p - e^{i m psi_p}|^2 d_p with d_p the vertex's total weight. A connected component
 // without any constraint gets a tiny pull towards the given directions instead of a singular system.
 
+#include <prominent/internal/aggregation_multigrid.h>
 #include <prominent/internal/connection_laplacian.h>
 #include <prominent/internal/flat_mesh.h>
 
@@ -36,7 +37,7 @@ enum class Field_representation {
 
 /// Which sparse solver of CGAL's Eigen solver traits solves the field.
 enum class Field_solver {
-  conjugate_gradient,  ///< Jacobi-preconditioned CG, warm-started from transported constraints (default)
+  conjugate_gradient,  ///< multigrid-preconditioned CG, warm-started from transported constraints (default)
   direct               ///< sparse LDLT factorisation
 };
 
@@ -263,7 +264,7 @@ class Smooth_field_solver {
     }
     using Solver_traits_cg =
         CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Complex_matrix, Eigen::Lower | Eigen::Upper,
-                                                           Eigen::DiagonalPreconditioner<Complex>>>;
+                                                           Aggregation_multigrid<Complex_matrix>>>;
     using Solver_traits_direct = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Complex_matrix>>;
     typename Solver_traits_cg::Matrix matrix;
     {

@@ -1,0 +1,134 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// make_relief: writes a synthetic relief (benchmark/synthetic) as a mesh, the noisy input as geometry and,
+// for PLY, the ground truth as vertex properties:
+//   gt_x gt_y gt_z            clean position (the sharp relief)
+//   gt_dir_x gt_dir_y gt_dir_z unit tangent perpendicular to the nearest feature curve (a line field)
+//   gt_feature                1 on feature vertices, 0 elsewhere
+//   gt_nx gt_ny gt_nz         outward unit normal of the clean surface
+//   gt_curvature              normal curvature of the clean surface along gt_dir (convex positive)
+// Deterministic: the same arguments give the same file on every machine.
+// Exit codes: 0 written, 1 generation or output failed, 2 bad arguments.
+
+#include <CLI/CLI.hpp>
+
+#include "prominent/io/mesh_io.h"
+#include "synthetic/synthetic_relief.h"
+
+#include <array>
+#include <cctype>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+namespace synthetic = prominent::synthetic;
+namespace io = prominent::io;
+
+// Builds the surface mesh of the noisy input, vertices in the relief's order.
+io::Mesh input_mesh(const synthetic::Relief& relief) {
+  io::Mesh mesh;
+  mesh.reserve(static_cast<io::Mesh::size_type>(relief.number_of_vertices()), 0,
+               static_cast<io::Mesh::size_type>(relief.triangles.size()));
+  std::vector<io::Mesh::Vertex_index> vertices;
+  vertices.reserve(relief.number_of_vertices());
+  for (const Eigen::Vector3d& x : relief.input_positions)
+    vertices.push_back(mesh.add_vertex(io::Point_3(x.x(), x.y(), x.z())));
+  for (const auto& t : relief.triangles) {
+    if (mesh.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]) == io::Mesh::null_face())
+      throw std::runtime_error("the triangulation is not a manifold mesh");  // never expected: a grid
+  }
+  return mesh;
+}
+
+// The ground-truth columns.
+io::Vertex_table ground_truth(const synthetic::Relief& relief) {
+  const std::size_t n = relief.number_of_vertices();
+  io::Vertex_table table;
+  const auto add_vector = [&](const std::string& prefix, const std::vector<Eigen::Vector3d>& values,
+                              const std::array<const char*, 3>& suffixes) {
+    for (int k = 0; k < 3; ++k) {
+      std::vector<float> column(n);
+      for (std::size_t v = 0; v < n; ++v) column[v] = static_cast<float>(values[v][k]);
+      table.add(prefix + suffixes[k], std::move(column));
+    }
+  };
+  add_vector("gt_", relief.clean_positions, {"x", "y", "z"});
+  add_vector("gt_dir_", relief.directions, {"x", "y", "z"});
+  std::vector<float> feature(n), curvature(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    feature[v] = relief.is_feature[v] ? 1.0f : 0.0f;
+    curvature[v] = static_cast<float>(relief.curvatures[v]);
+  }
+  table.add("gt_feature", std::move(feature));
+  add_vector("gt_", relief.clean_normals, {"nx", "ny", "nz"});
+  table.add("gt_curvature", std::move(curvature));
+  return table;
+}
+
+bool has_ply_extension(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string extension = path.substr(path.size() - 4);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".ply";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string preset, output;
+  std::size_t vertices = 100000;
+  double noise = 0.0;
+  bool is_eroded = false;
+  std::uint64_t seed = 1;
+
+  std::string names;
+  for (const std::string& name : synthetic::relief_preset_names())
+    names += (names.empty() ? "" : ", ") + name;
+  CLI::App app{
+      "Writes a synthetic relief with ground truth (noisy input mesh; PLY adds gt_* vertex properties)."};
+  app.add_option("--preset", preset, "relief preset: " + names)->required();
+  app.add_option("--vertices", vertices, "target number of vertices (>= 100)")->capture_default_str();
+  app.add_option("--noise", noise, "normal noise sigma in mean edge lengths (e.g. 0, 0.15, 0.3, 0.5)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  app.add_flag("--eroded", is_eroded, "input with a wider, shallower step than the ground truth");
+  app.add_option("--seed", seed, "random seed (triangulation and noise)")->capture_default_str();
+  app.add_option("-o,--output", output, "output mesh: .ply (with ground truth), .off, .obj or .stl")
+      ->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+
+  synthetic::Relief relief;
+  try {
+    relief = synthetic::generate_preset_relief(preset, vertices, noise, is_eroded, seed);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "make_relief: %s\n", e.what());
+    return 2;
+  }
+  try {
+    const io::Mesh mesh = input_mesh(relief);
+    io::write_mesh(output, mesh, has_ply_extension(output) ? ground_truth(relief) : io::Vertex_table{});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "make_relief: %s\n", e.what());
+    return 1;
+  }
+  std::size_t features = 0;
+  for (std::uint8_t f : relief.is_feature) features += f;
+  std::printf(
+      "make_relief: wrote %s: %s, %zu vertices, %zu triangles, mean edge %.6g, noise sigma %.6g%s, "
+      "%zu feature vertices\n",
+      output.c_str(), preset.c_str(), relief.number_of_vertices(), relief.triangles.size(),
+      relief.mean_edge_length, relief.noise_sigma, is_eroded ? ", eroded" : "", features);
+  return 0;
+}
