@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -46,6 +47,19 @@ constexpr std::size_t minimal_quadratic_fit_points = 8;
 /// coordinates of order 1, their solution would lose more than ~6 of double's 16 digits.
 constexpr double minimal_reciprocal_condition = 1e-10;
 
+/// returns an estimate of the reciprocal condition number of the factorised normal equations, 0 when
+/// they are singular. Eigen's `rcond()` alone is not enough: its solve skips zero pivots (a pseudo-inverse),
+/// so an exactly rank-deficient system can look well conditioned; the pivot ratio catches that.
+template <typename Ldlt>
+double reciprocal_condition(const Ldlt& ldlt) {
+  if (ldlt.info() != Eigen::Success) return 0.;
+  const auto pivots = ldlt.vectorD();
+  const double largest = pivots.cwiseAbs().maxCoeff();
+  if (!(largest > 0) || !(pivots.minCoeff() > 0))
+    return 0.;  // a PSD matrix: non-positive pivots mean rank loss
+  return std::min(ldlt.rcond(), pivots.minCoeff() / largest);
+}
+
 /// fits the height image to the `n` points `points[k] = (x, y, h)` by least squares, through normal
 /// equations (fixed size, no allocation).
 /// For a well-conditioned system, express the points in units where the neighbourhood has radius ~1.
@@ -68,7 +82,7 @@ inline Height_image_fit fit_height_image(const Eigen::Vector3d* points, std::siz
   Height_image_fit fit;
   if (n >= minimal_cubic_fit_points) {
     const Eigen::LDLT<Matrix10, Eigen::Lower> ldlt(normal);
-    const double rcond = ldlt.info() == Eigen::Success ? ldlt.rcond() : 0.;
+    const double rcond = reciprocal_condition(ldlt);
     if (rcond >= minimal_reciprocal_condition) {
       const Vector10 s = ldlt.solve(rhs);
       if (s.allFinite()) {
@@ -83,7 +97,7 @@ inline Height_image_fit fit_height_image(const Eigen::Vector3d* points, std::siz
   if (n >= minimal_quadratic_fit_points) {
     using Matrix6 = Eigen::Matrix<double, 6, 6>;
     const Eigen::LDLT<Matrix6, Eigen::Lower> ldlt(Matrix6(normal.topLeftCorner<6, 6>()));
-    const double rcond = ldlt.info() == Eigen::Success ? ldlt.rcond() : 0.;
+    const double rcond = reciprocal_condition(ldlt);
     if (rcond >= minimal_reciprocal_condition) {
       const Eigen::Matrix<double, 6, 1> s = ldlt.solve(rhs.head<6>());
       if (s.allFinite()) {

@@ -28,13 +28,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace prominent::internal {
 
 /// phi is sampled at this many angles over its period pi (1 degree) before the local refinement.
 constexpr int step_direction_samples = 180;
-/// golden-section steps of the refinement around the best sample: they shrink the 2-degree bracket
-/// below 1e-9 rad, far below any angle the applications can tell apart.
+/// at most this many steps of the refinement around the best sample; as golden-section steps they shrink
+/// the 2-degree bracket below 1e-9 rad, far below any angle the applications can tell apart.
 constexpr int step_direction_refinement_steps = 40;
 /// a height image whose variance over the unit disk is below this (an RMS height below ~1e-10 R) is
 /// flat to rounding: it has no step, its relative residual is 1.
@@ -137,47 +138,124 @@ inline double cubic_range(const std::array<double, 4>& e, double R) {
   return high - low;
 }
 
-/// finds the direction phi maximising the explained energy Q (period pi): samples every degree, refines
-/// the best sample by golden section, and orients the result uphill (E(R) >= E(-R)).
-inline Step_edge_fit fit_step_edge(const Height_image& image, double R) {
-  struct Direction_table {
-    std::array<double, step_direction_samples> cs, sn;
-    Direction_table() {
-      for (int k = 0; k < step_direction_samples; ++k)
-        cs[k] = std::cos(M_PI * k / step_direction_samples),
-        sn[k] = std::sin(M_PI * k / step_direction_samples);
-    }
-  };
-  static const Direction_table table;
+/// Q as a trigonometric polynomial of psi = 2 phi: every term of Q is an even form of degree <= 6 in
+/// (cos phi, sin phi), so Q(phi) = q0 + sum_{k=1..3} alpha_k cos(k psi) + beta_k sin(k psi), exactly.
+struct Explained_energy_series {
+  double q0 = 0;
+  std::array<double, 3> alpha{}, beta{};
 
-  int best = 0;
-  double best_energy = -1;
-  for (int k = 0; k < step_direction_samples; ++k) {
-    const double energy = explained_energy(image, R, table.cs[k], table.sn[k]);
-    if (energy > best_energy) best_energy = energy, best = k;
+  /// its coefficients, by the discrete Fourier transform of 8 samples (exact for 3 harmonics).
+  Explained_energy_series(const Height_image& image, double R) {
+    static constexpr int samples = 8;
+    // cos, sin of phi_j = j pi / 8, then cos, sin of k psi_j for k = 1..3 (psi = 2 phi)
+    struct Table {
+      std::array<std::array<double, 8>, samples> rows;
+      Table() {
+        for (int j = 0; j < samples; ++j) {
+          const double phi = M_PI * j / samples;
+          rows[j] = {std::cos(phi),     std::sin(phi),     std::cos(2 * phi), std::sin(2 * phi),
+                     std::cos(4 * phi), std::sin(4 * phi), std::cos(6 * phi), std::sin(6 * phi)};
+        }
+      }
+    };
+    static const Table table;
+    for (const auto& row : table.rows) {
+      const double energy = explained_energy(image, R, row[0], row[1]);
+      q0 += energy / samples;
+      for (int k = 0; k < 3; ++k) {
+        alpha[k] += 2 * energy * row[2 + 2 * k] / samples;
+        beta[k] += 2 * energy * row[3 + 2 * k] / samples;
+      }
+    }
   }
-  auto energy_at = [&](double phi) { return explained_energy(image, R, std::cos(phi), std::sin(phi)); };
-  const double spacing = M_PI / step_direction_samples;
+
+  /// returns Q and its first two derivatives with respect to psi.
+  std::array<double, 3> evaluate(double psi) const {
+    const double c1 = std::cos(psi), s1 = std::sin(psi);
+    const double c2 = 2 * c1 * c1 - 1, s2 = 2 * s1 * c1;
+    const double cs[3] = {c1, c2, c2 * c1 - s2 * s1}, sn[3] = {s1, s2, s2 * c1 + c2 * s1};
+    std::array<double, 3> q{q0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      const double m = k + 1;
+      q[0] += alpha[k] * cs[k] + beta[k] * sn[k];
+      q[1] += m * (beta[k] * cs[k] - alpha[k] * sn[k]);
+      q[2] -= m * m * (alpha[k] * cs[k] + beta[k] * sn[k]);
+    }
+    return q;
+  }
+};
+
+/// returns the psi in [low, high] maximising the series, from a bracket around its best sample:
+/// safeguarded Newton on Q' when Q' changes sign over the bracket, golden section otherwise.
+inline double refine_maximum(const Explained_energy_series& series, double low, double high) {
+  const double low_slope = series.evaluate(low)[1], high_slope = series.evaluate(high)[1];
+  if (low_slope > 0 && high_slope < 0) {
+    double psi = 0.5 * (low + high);
+    for (int step = 0; step < step_direction_refinement_steps; ++step) {
+      const auto q = series.evaluate(psi);
+      if (q[1] > 0)
+        low = psi;
+      else
+        high = psi;
+      // a Newton step towards the maximum when Q is concave here and the step stays in the bracket
+      const double newton = q[2] < 0 ? psi - q[1] / q[2] : psi;
+      const double next = q[2] < 0 && newton > low && newton < high ? newton : 0.5 * (low + high);
+      if (std::abs(next - psi) < 1e-13) return next;
+      psi = next;
+    }
+    return psi;
+  }
   const double inverse_golden = (std::sqrt(5.) - 1) / 2;
-  double low = spacing * (best - 1), high = spacing * (best + 1);
   double left = high - inverse_golden * (high - low), right = low + inverse_golden * (high - low);
-  double left_energy = energy_at(left), right_energy = energy_at(right);
+  double left_energy = series.evaluate(left)[0], right_energy = series.evaluate(right)[0];
   for (int step = 0; step < step_direction_refinement_steps; ++step) {
     if (left_energy >= right_energy) {
       high = right, right = left, right_energy = left_energy;
-      left = high - inverse_golden * (high - low), left_energy = energy_at(left);
+      left = high - inverse_golden * (high - low), left_energy = series.evaluate(left)[0];
     } else {
       low = left, left = right, left_energy = right_energy;
-      right = low + inverse_golden * (high - low), right_energy = energy_at(right);
+      right = low + inverse_golden * (high - low), right_energy = series.evaluate(right)[0];
     }
   }
-  double phi = 0.5 * (low + high);
+  return 0.5 * (low + high);
+}
+
+/// finds the direction phi maximising the explained energy Q (period pi): samples Q every degree,
+/// refines the best sample, and orients the result uphill (E(R) >= E(-R)).
+inline Step_edge_fit fit_step_edge(const Height_image& image, double R) {
+  // the harmonics cos(k psi), sin(k psi), k = 1..3, at the samples phi_j = j degrees, psi_j = 2 phi_j
+  struct Sample_table {
+    std::array<std::array<double, 6>, step_direction_samples> harmonics;
+    Sample_table() {
+      for (int j = 0; j < step_direction_samples; ++j)
+        for (int k = 0; k < 3; ++k) {
+          harmonics[j][2 * k] = std::cos((k + 1) * 2 * M_PI * j / step_direction_samples);
+          harmonics[j][2 * k + 1] = std::sin((k + 1) * 2 * M_PI * j / step_direction_samples);
+        }
+    }
+  };
+  static const Sample_table table;
+
+  const Explained_energy_series series(image, R);
+  int best = 0;
+  double best_energy = -std::numeric_limits<double>::infinity();
+  for (int j = 0; j < step_direction_samples; ++j) {
+    const auto& h = table.harmonics[j];
+    const double energy = series.q0 + series.alpha[0] * h[0] + series.beta[0] * h[1] +
+                          series.alpha[1] * h[2] + series.beta[1] * h[3] + series.alpha[2] * h[4] +
+                          series.beta[2] * h[5];
+    if (energy > best_energy) best_energy = energy, best = j;
+  }
+  const double psi_spacing = 2 * M_PI / step_direction_samples;
+  double phi = 0.5 * refine_maximum(series, psi_spacing * (best - 1), psi_spacing * (best + 1));
   double cs = std::cos(phi), sn = std::sin(phi);
   Step_edge_fit fit;
   fit.explained_energy = explained_energy(image, R, cs, sn);
-  if (fit.explained_energy < best_energy) {  // the refinement cannot lose, but keep the sample if it did
-    phi = spacing * best, cs = table.cs[best], sn = table.sn[best];
-    fit.explained_energy = best_energy;
+  const double sample_phi = M_PI * best / step_direction_samples;
+  const double sample_energy = explained_energy(image, R, std::cos(sample_phi), std::sin(sample_phi));
+  if (fit.explained_energy < sample_energy) {  // the refinement cannot lose, but keep the sample if it did
+    phi = sample_phi, cs = std::cos(phi), sn = std::sin(phi);
+    fit.explained_energy = sample_energy;
   }
 
   fit.profile = step_profile(image, R, cs, sn);
@@ -186,7 +264,7 @@ inline Step_edge_fit fit_step_edge(const Height_image& image, double R) {
     phi += M_PI;
     fit.profile[1] = -fit.profile[1], fit.profile[3] = -fit.profile[3];
   }
-  fit.angle = std::fmod(phi + 2 * M_PI, 2 * M_PI);
+  fit.angle = std::fmod(phi + 4 * M_PI, 2 * M_PI);
   fit.total_energy = total_energy(image, R);
   fit.variance = variance_energy(image, R);
   fit.residual = std::max(0., fit.total_energy - fit.explained_energy);

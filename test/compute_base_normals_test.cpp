@@ -1,0 +1,292 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of compute_base_normals.h against analytic base normals: a plane under a bump, a sphere.
+
+#include <prominent/compute_base_normals.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+#include <vector>
+
+namespace {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+
+constexpr double degree = M_PI / 180;
+
+/// A triangle soup in double precision, turned into any mesh type by `to_mesh`.
+struct Soup {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::vector<std::size_t>> triangles;
+};
+
+template <typename Mesh>
+Mesh to_mesh(const Soup& soup, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& transform = {}) {
+  using Point = typename boost::property_traits<
+      typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type;
+  std::vector<Point> points;
+  for (const Eigen::Vector3d& p : soup.points) {
+    const Eigen::Vector3d q = transform ? transform(p) : p;
+    points.emplace_back(q.x(), q.y(), q.z());
+  }
+  Mesh mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
+  return mesh;
+}
+
+/// an (n x n)-vertex grid of spacing 1 centred at the origin, in-plane jitter of +-`jitter`, random
+/// diagonals, counter-clockwise seen from +z, lifted to z = height(x, y).
+Soup make_height_field(int n, double jitter, unsigned seed,
+                       const std::function<double(double, double)>& height) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> offset(-jitter, jitter);
+  std::bernoulli_distribution flip(0.5);
+  Soup soup;
+  const double half = 0.5 * (n - 1);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = i - half + offset(rng), y = j - half + offset(rng);
+      soup.points.emplace_back(x, y, height(x, y));
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const std::size_t a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+      if (flip(rng)) {
+        soup.triangles.push_back({a, b, c});
+        soup.triangles.push_back({a, c, d});
+      } else {
+        soup.triangles.push_back({a, b, d});
+        soup.triangles.push_back({b, c, d});
+      }
+    }
+  return soup;
+}
+
+/// a unit sphere: an icosahedron split `levels` times into four, projected on the sphere, outward.
+Soup make_sphere(int levels) {
+  const double t = (1 + std::sqrt(5.)) / 2;
+  Soup soup;
+  for (const auto& p : std::vector<std::array<double, 3>>{{-1, t, 0},
+                                                          {1, t, 0},
+                                                          {-1, -t, 0},
+                                                          {1, -t, 0},
+                                                          {0, -1, t},
+                                                          {0, 1, t},
+                                                          {0, -1, -t},
+                                                          {0, 1, -t},
+                                                          {t, 0, -1},
+                                                          {t, 0, 1},
+                                                          {-t, 0, -1},
+                                                          {-t, 0, 1}})
+    soup.points.push_back(Eigen::Vector3d(p[0], p[1], p[2]).normalized());
+  soup.triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                    {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> midpoints;
+    auto midpoint = [&](std::size_t a, std::size_t b) {
+      const auto key = std::minmax(a, b);
+      auto it = midpoints.find(key);
+      if (it != midpoints.end()) return it->second;
+      soup.points.push_back((soup.points[a] + soup.points[b]).normalized());
+      return midpoints[key] = soup.points.size() - 1;
+    };
+    std::vector<std::vector<std::size_t>> finer;
+    for (const auto& f : soup.triangles) {
+      const std::size_t ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+      finer.push_back({f[0], ab, ca});
+      finer.push_back({f[1], bc, ab});
+      finer.push_back({f[2], ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    soup.triangles = std::move(finer);
+  }
+  return soup;
+}
+
+template <typename Mesh>
+using Kernel_of = typename CGAL::Kernel_traits<typename boost::property_traits<
+    typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type>::Kernel;
+
+/// runs compute_base_normals and returns the normals in vertex order, in double precision.
+template <typename Mesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<Eigen::Vector3d> base_normals(const Mesh& mesh, prominent::Base_normals_result& result,
+                                          const NamedParameters& np = CGAL::parameters::default_values()) {
+  auto map = get(CGAL::dynamic_vertex_property_t<typename Kernel_of<Mesh>::Vector_3>(), mesh);
+  result = prominent::compute_base_normals(mesh, map, np);
+  std::vector<Eigen::Vector3d> normals;
+  for (auto v : vertices(mesh)) {
+    const auto n = get(map, v);
+    normals.emplace_back(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
+  }
+  return normals;
+}
+
+template <typename Mesh>
+std::vector<Eigen::Vector3d> points_of(const Mesh& mesh) {
+  std::vector<Eigen::Vector3d> points;
+  for (auto v : vertices(mesh)) {
+    const auto& p = get(CGAL::vertex_point, mesh, v);
+    points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  return points;
+}
+
+double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+template <typename Mesh>
+class BaseNormals : public ::testing::Test {};
+using Mesh_types = ::testing::Types<CGAL::Surface_mesh<Epick::Point_3>, CGAL::Polyhedron_3<Epick>>;
+TYPED_TEST_SUITE(BaseNormals, Mesh_types);
+
+double bump(double x, double y) {
+  return 1.5 * std::exp(-(x * x + y * y) / (2 * 2. * 2.));
+}
+
+TYPED_TEST(BaseNormals, EqualPlaneNormalUnderBump) {
+  // a bump of height 1.5 l and width 2 l tilts the surface normals by up to ~20 degrees; the base
+  // normal at the default scale (6 l) sees the bump as relief and stays within 1 degree of the plane's
+  constexpr double tolerance = 1 * degree;
+  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(41, 0.3, 7, bump));
+  prominent::Base_normals_result result;
+  const auto normals = base_normals(mesh, result);
+  double largest = 0;
+  for (const auto& n : normals) largest = std::max(largest, angle_between(n, Eigen::Vector3d::UnitZ()));
+  EXPECT_LT(largest, tolerance);
+  EXPECT_EQ(result.number_of_degenerate, 0u);
+  EXPECT_EQ(result.number_of_vertices, normals.size());
+
+  // the surface normals are far from the plane normal: the test would see an unsmoothed normal
+  const auto small =
+      base_normals(mesh, result, prominent::parameters::base_scale(prominent::edge_lengths(0.3)));
+  double largest_small = 0;
+  for (const auto& n : small)
+    largest_small = std::max(largest_small, angle_between(n, Eigen::Vector3d::UnitZ()));
+  EXPECT_GT(largest_small, 10 * degree);
+}
+
+TYPED_TEST(BaseNormals, AreRadialOnSphere) {
+  constexpr double tolerance = 0.25 * degree;
+  const TypeParam mesh = to_mesh<TypeParam>(make_sphere(4));
+  prominent::Base_normals_result result;
+  const auto normals = base_normals(mesh, result);
+  const auto points = points_of(mesh);
+  double largest = 0;
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    EXPECT_NEAR(normals[i].norm(), 1., 1e-12);
+    largest = std::max(largest, angle_between(normals[i], points[i]));
+  }
+  EXPECT_LT(largest, tolerance);
+}
+
+TYPED_TEST(BaseNormals, ResolveTheScaleInEdgeLengthsOrMeshUnits) {
+  const TypeParam mesh = to_mesh<TypeParam>(make_sphere(3));
+  prominent::Base_normals_result result;
+  base_normals(mesh, result);
+  EXPECT_GT(result.median_edge_length, 0.);
+  EXPECT_DOUBLE_EQ(result.base_scale,
+                   prominent::internal::default_base_scale_factor * result.median_edge_length);
+  base_normals(mesh, result, prominent::parameters::base_scale(0.25));
+  EXPECT_DOUBLE_EQ(result.base_scale, 0.25);
+  base_normals(mesh, result, prominent::parameters::base_scale(prominent::edge_lengths(2)));
+  EXPECT_DOUBLE_EQ(result.base_scale, 2 * result.median_edge_length);
+}
+
+TYPED_TEST(BaseNormals, IgnoreFacesCloseOnlyInSpace) {
+  // two facing sheets 0.2 l apart, not connected: a Euclidean ball would mix their opposite normals
+  Soup sheets = make_height_field(21, 0.2, 3, [](double, double) { return 0.1; });
+  const Soup bottom = make_height_field(21, 0.2, 4, [](double, double) { return -0.1; });
+  const std::size_t offset = sheets.points.size();
+  sheets.points.insert(sheets.points.end(), bottom.points.begin(), bottom.points.end());
+  for (auto f : bottom.triangles) sheets.triangles.push_back({f[0] + offset, f[2] + offset, f[1] + offset});
+  const TypeParam mesh = to_mesh<TypeParam>(sheets);
+  prominent::Base_normals_result result;
+  const auto normals = base_normals(mesh, result);
+  const auto points = points_of(mesh);
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const Eigen::Vector3d expected(0, 0, points[i].z() > 0 ? 1 : -1);
+    EXPECT_LT(angle_between(normals[i], expected), 1e-9);
+  }
+}
+
+TYPED_TEST(BaseNormals, AreInvariantUnderRotationTranslationAndScaling) {
+  constexpr double tolerance = 1e-9;  // radians; only rounding differs
+  const Soup soup = make_height_field(25, 0.3, 11, bump);
+  const TypeParam mesh = to_mesh<TypeParam>(soup);
+  prominent::Base_normals_result result;
+  const auto reference = base_normals(mesh, result);
+  const Eigen::Matrix3d rotation =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix();
+  for (double scale : {1e-3, 1., 1e3}) {
+    const TypeParam moved = to_mesh<TypeParam>(soup, [&](const Eigen::Vector3d& p) {
+      return Eigen::Vector3d(scale * (rotation * p) + Eigen::Vector3d(5, -3, 2));
+    });
+    const auto normals = base_normals(moved, result);
+    ASSERT_EQ(normals.size(), reference.size());
+    double largest = 0;
+    for (std::size_t i = 0; i < normals.size(); ++i)
+      largest = std::max(largest, angle_between(normals[i], rotation * reference[i]));
+    EXPECT_LT(largest, tolerance) << "scale " << scale;
+  }
+}
+
+TYPED_TEST(BaseNormals, AreIdenticalForAnyThreadCount) {
+  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(45, 0.3, 5, bump));
+  prominent::Base_normals_result result;
+  const auto one = base_normals(mesh, result, prominent::parameters::number_of_threads(1));
+  const auto two = base_normals(mesh, result, prominent::parameters::number_of_threads(2));
+  const auto any = base_normals(mesh, result);
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i], two[i]);
+    EXPECT_EQ(one[i], any[i]);
+  }
+}
+
+TEST(BaseNormals, RunWithExactConstructionsKernel) {
+  const Soup soup = make_sphere(2);
+  const auto exact = to_mesh<CGAL::Surface_mesh<Epeck::Point_3>>(soup);
+  const auto inexact = to_mesh<CGAL::Surface_mesh<Epick::Point_3>>(soup);
+  prominent::Base_normals_result exact_result, inexact_result;
+  const auto exact_normals = base_normals(exact, exact_result, prominent::parameters::base_scale(0.3));
+  const auto inexact_normals = base_normals(inexact, inexact_result, prominent::parameters::base_scale(0.3));
+  const auto points = points_of(inexact);
+  for (std::size_t i = 0; i < exact_normals.size(); ++i) {
+    EXPECT_LT(angle_between(exact_normals[i], inexact_normals[i]), 1e-12);
+    EXPECT_LT(angle_between(exact_normals[i], points[i]), 1 * degree);
+  }
+  EXPECT_EQ(exact_result.number_of_degenerate, 0u);
+}
+
+TEST(BaseNormals, ReportDegenerateNeighbourhoods) {
+  // a proper triangle, a triangle without area and an isolated vertex
+  using Mesh = CGAL::Surface_mesh<Epick::Point_3>;
+  Mesh mesh;
+  const auto a = mesh.add_vertex({0, 0, 0}), b = mesh.add_vertex({1, 0, 0}), c = mesh.add_vertex({0, 1, 0});
+  mesh.add_face(a, b, c);
+  const auto d = mesh.add_vertex({5, 5, 0}), e = mesh.add_vertex({6, 5, 0}), f = mesh.add_vertex({7, 5, 0});
+  mesh.add_face(d, e, f);
+  mesh.add_vertex({9, 9, 9});
+  prominent::Base_normals_result result;
+  const auto normals = base_normals(mesh, result, prominent::parameters::base_scale(1.));
+  EXPECT_EQ(result.number_of_degenerate, 4u);
+  EXPECT_EQ(normals[0], Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(normals[3], Eigen::Vector3d::Zero());
+  EXPECT_EQ(normals[6], Eigen::Vector3d::Zero());
+}
+
+}  // namespace
