@@ -1,0 +1,146 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// `prominent curvature MESH -o OUT.ply`: per-vertex normals, principal curvatures and directions by jet
+// fitting, written as float vertex properties of a binary PLY.
+
+#include "common.h"
+
+#include <prominent/surface_mesh/estimate_curvature.h>
+
+#include <memory>
+#include <sstream>
+
+namespace prominent::cli {
+
+namespace {
+
+struct Curvature_options {
+  std::string input;
+  std::string output;
+  int rings = 2;
+  std::string radius;
+  int degree = 3;
+  bool use_cgal_svd = false;
+  Common_options common;
+};
+
+using Quantities = std::vector<Differential_quantities<surface_mesh::Kernel>>;
+
+/// returns the output columns: the input's own properties (unless recomputed here), then the quantities.
+io::Vertex_table make_table(const Quantities& quantities, const io::Vertex_table& input, int degree) {
+  const std::size_t n = quantities.size();
+  io::Vertex_table table;
+  std::vector<
+      std::pair<std::string, std::function<double(const Differential_quantities<surface_mesh::Kernel>&)>>>
+      fields = {
+          {"nx", [](const auto& q) { return q.normal.x(); }},
+          {"ny", [](const auto& q) { return q.normal.y(); }},
+          {"nz", [](const auto& q) { return q.normal.z(); }},
+          {"k1", [](const auto& q) { return q.k1; }},
+          {"k2", [](const auto& q) { return q.k2; }},
+          {"t1_x", [](const auto& q) { return q.t1.x(); }},
+          {"t1_y", [](const auto& q) { return q.t1.y(); }},
+          {"t1_z", [](const auto& q) { return q.t1.z(); }},
+          {"t2_x", [](const auto& q) { return q.t2.x(); }},
+          {"t2_y", [](const auto& q) { return q.t2.y(); }},
+          {"t2_z", [](const auto& q) { return q.t2.z(); }},
+          {"mean_curvature", [](const auto& q) { return (q.k1 + q.k2) / 2; }},
+          {"gaussian_curvature", [](const auto& q) { return q.k1 * q.k2; }},
+      };
+  if (degree >= 3)
+    for (std::size_t k = 0; k < 4; ++k)
+      fields.emplace_back("b" + std::to_string(k), [k](const auto& q) { return q.b[k]; });
+  for (const io::Vertex_table::Column& column : input.columns) {
+    const bool is_recomputed = std::any_of(fields.begin(), fields.end(),
+                                           [&](const auto& field) { return field.first == column.name; });
+    if (!is_recomputed) table.columns.push_back(column);
+  }
+  table.colors = input.colors;
+  for (const auto& [name, value_of] : fields) {
+    std::vector<float> values(n);
+    for (std::size_t v = 0; v < n; ++v) values[v] = static_cast<float>(value_of(quantities[v]));
+    table.add(name, std::move(values));
+  }
+  return table;
+}
+
+/// runs the subcommand.
+int run_curvature(const Curvature_options& options) {
+  check_output_path(options.output, options.input, {".ply"});
+  const Messages messages(options.common.is_quiet);
+  const Thread_limit thread_limit(options.common.threads);
+  Loaded_mesh loaded = load_mesh(options.input, messages);
+
+  surface_mesh::Curvature_settings settings;
+  settings.rings = options.rings;
+  if (!options.radius.empty()) settings.radius = parse_length(options.radius);
+  settings.degree = options.degree;
+  settings.use_cgal_svd = options.use_cgal_svd;
+  settings.threads = options.common.threads;
+  Differential_quantities_result result;
+  Quantities quantities;
+  const auto start = std::chrono::steady_clock::now();
+  {
+    Progress progress("curvature", messages.shows_progress());
+    settings.progress = [&progress](double fraction) { progress.update(fraction); };
+    quantities = surface_mesh::estimate_curvature(loaded.mesh, settings, result);
+  }
+  const double seconds = seconds_since(start);
+  if (quantities.size() != loaded.mesh.number_of_vertices())
+    throw std::runtime_error("curvature estimation returned " + std::to_string(quantities.size()) +
+                             " values for " + std::to_string(loaded.mesh.number_of_vertices()) + " vertices");
+
+  std::ostringstream line;
+  line.precision(6);
+  line << "median edge length l = " << result.median_edge_length;
+  messages.print(line.str());
+  if (result.neighborhood_radius > 0) {
+    messages.print("neighbourhood radius " + describe_length(settings.radius, result.median_edge_length));
+  } else {
+    messages.print("neighbourhood " + std::to_string(result.neighborhood_rings) + " rings");
+  }
+  messages.print("jet degree " + std::to_string(result.jet_degree) +
+                 (options.use_cgal_svd ? ", CGAL's Eigen_svd solver" : ""));
+
+  const io::Vertex_table table = make_table(quantities, loaded.attributes, result.jet_degree);
+  io::write_mesh(options.output, loaded.mesh, table, io::Write_options{options.input});
+
+  std::ostringstream summary;
+  summary.precision(3);
+  summary << "curvature: " << result.number_of_vertices << " vertices, " << result.number_of_fallbacks
+          << " fallbacks, " << result.number_of_widened << " widened, " << result.number_of_ill_conditioned
+          << " ill-conditioned, in " << seconds << " s; wrote " << options.output;
+  messages.print(summary.str());
+  return exit_success;
+}
+
+}  // namespace
+
+Command add_curvature_command(CLI::App& app) {
+  auto options = std::make_shared<Curvature_options>();
+  CLI::App* command = app.add_subcommand(
+      "curvature",
+      "estimate normals, principal curvatures and directions by jet fitting (binary PLY output)");
+  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
+  command
+      ->add_option("-o,--output", options->output,
+                   "output .ply with the quantities as float vertex properties")
+      ->required();
+  auto* rings = command->add_option("--rings", options->rings, "k-ring neighbourhood")
+                    ->check(CLI::Range(1, 64))
+                    ->default_val(2);
+  command
+      ->add_option(
+          "--radius", options->radius,
+          "neighbourhood radius instead of rings: a length, or a multiple of the median edge length (2.5l)")
+      ->check(length_validator())
+      ->excludes(rings);
+  command->add_option("--degree", options->degree, "degree of the fitted jet")
+      ->check(CLI::Range(2, 4))
+      ->default_val(3);
+  command->add_flag("--cgal-svd", options->use_cgal_svd,
+                    "solve with CGAL's default Eigen_svd traits (slower)");
+  add_common_options(*command, options->common);
+  return Command{command, [options] { return run_curvature(*options); }};
+}
+
+}  // namespace prominent::cli

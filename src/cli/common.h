@@ -1,0 +1,120 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_SRC_CLI_COMMON_H
+#define PROMINENT_SRC_CLI_COMMON_H
+
+// What the subcommands of `prominent` share: exit codes, error reporting, length arguments, thread
+// limits, progress on stderr and mesh loading with its messages. Each subcommand lives in its own
+// command_<name>.cpp and registers itself through an `add_<name>_command` function declared here.
+
+#include <prominent/io/mesh_io.h>
+#include <prominent/length.h>
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace prominent::cli {
+
+inline constexpr int exit_success = 0;
+inline constexpr int exit_data_error = 1;   ///< unreadable or malformed input, failed output
+inline constexpr int exit_usage_error = 2;  ///< bad command-line arguments
+
+/// A bad argument found after parsing (exit code 2); the message is one line.
+class Usage_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A registered subcommand: its CLI11 app and what runs when it was chosen (returns the exit code).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// registers `prominent info`.
+Command add_info_command(CLI::App& app);
+/// registers `prominent curvature`.
+Command add_curvature_command(CLI::App& app);
+
+/// Options every mesh-processing subcommand takes.
+struct Common_options {
+  int threads = 0;  ///< 0: TBB's choice
+  bool is_quiet = false;
+};
+
+/// adds `--threads` and `--quiet` to `command`.
+void add_common_options(CLI::App& command, Common_options& options);
+
+/// returns a CLI11 validator accepting a positive length: a number, or a multiple of l as `2.5l`.
+CLI::Validator length_validator();
+/// parses a length accepted by `length_validator`; throws `Usage_error` otherwise.
+Length parse_length(const std::string& text);
+/// returns `length` resolved against the mesh scale `l`, written as "0.0123 (2.5 l)".
+std::string describe_length(const Length& length, double l);
+
+/// throws `Usage_error` unless `output` has one of `extensions` and is not the file `input`.
+void check_output_path(const std::string& output, const std::string& input,
+                       const std::vector<std::string>& extensions);
+
+/// Limits TBB to `threads` threads while alive (no limit for 0).
+class Thread_limit {
+ public:
+  explicit Thread_limit(int threads);
+  ~Thread_limit();
+  Thread_limit(const Thread_limit&) = delete;
+  Thread_limit& operator=(const Thread_limit&) = delete;
+
+ private:
+  std::shared_ptr<void> control_;
+};
+
+/// Messages on stderr for a human: nothing with `--quiet`.
+class Messages {
+ public:
+  explicit Messages(bool is_quiet) : is_quiet_(is_quiet) {}
+  /// prints `line` and a newline on stderr.
+  void print(const std::string& line) const;
+  /// returns true if a progress indicator should be shown (stderr is a terminal and not quiet).
+  bool shows_progress() const;
+
+ private:
+  bool is_quiet_;
+};
+
+/// A one-line progress indicator on stderr ("label  42%"), erased when done; inactive if not enabled.
+class Progress {
+ public:
+  Progress(std::string label, bool is_enabled);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  /// shows the fraction done, in [0, 1].
+  void update(double fraction);
+
+ private:
+  std::string label_;
+  bool is_enabled_;
+  int shown_percent_ = -1;
+};
+
+/// A mesh read for a subcommand, with its vertex properties and what reading did.
+struct Loaded_mesh {
+  io::Mesh mesh;
+  io::Vertex_table attributes;
+  io::Read_report report;
+};
+
+/// reads `path`, telling on stderr what was read and repaired (and that vertex order changed, if it did).
+Loaded_mesh load_mesh(const std::string& path, const Messages& messages);
+
+/// returns the seconds elapsed since `start`.
+double seconds_since(std::chrono::steady_clock::time_point start);
+
+}  // namespace prominent::cli
+
+#endif  // PROMINENT_SRC_CLI_COMMON_H

@@ -1,0 +1,628 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// PLY reader: ASCII and binary of either byte order, any scalar types, faces as index lists or as
+// `tristrips` (which CGAL 5.5's reader drops silently). The file is memory-mapped and decoded in one
+// pass with a switch per value, without per-element virtual calls: CGAL's reader takes ~1.5 s for a
+// million vertices.
+
+#include "polygon_soup.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <optional>
+
+namespace prominent::io::internal {
+
+namespace {
+
+enum class Scalar_type { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
+
+/// returns the size in bytes of a value of type `type`.
+std::size_t size_of(Scalar_type type) {
+  switch (type) {
+    case Scalar_type::int8:
+    case Scalar_type::uint8:
+      return 1;
+    case Scalar_type::int16:
+    case Scalar_type::uint16:
+      return 2;
+    case Scalar_type::int32:
+    case Scalar_type::uint32:
+    case Scalar_type::float32:
+      return 4;
+    case Scalar_type::float64:
+      return 8;
+  }
+  return 0;
+}
+
+/// parses a PLY type name, in either the old (`uchar`) or the sized (`uint8`) spelling.
+std::optional<Scalar_type> parse_scalar_type(std::string_view name) {
+  if (name == "char" || name == "int8") return Scalar_type::int8;
+  if (name == "uchar" || name == "uint8") return Scalar_type::uint8;
+  if (name == "short" || name == "int16") return Scalar_type::int16;
+  if (name == "ushort" || name == "uint16") return Scalar_type::uint16;
+  if (name == "int" || name == "int32") return Scalar_type::int32;
+  if (name == "uint" || name == "uint32") return Scalar_type::uint32;
+  if (name == "float" || name == "float32") return Scalar_type::float32;
+  if (name == "double" || name == "float64") return Scalar_type::float64;
+  return std::nullopt;
+}
+
+bool is_integral(Scalar_type type) {
+  return type != Scalar_type::float32 && type != Scalar_type::float64;
+}
+
+struct Ply_property {
+  std::string name;
+  Scalar_type type = Scalar_type::float32;  ///< of the value, or of the items of a list
+  bool is_list = false;
+  Scalar_type count_type = Scalar_type::uint8;
+};
+
+struct Ply_element {
+  std::string name;
+  std::size_t count = 0;
+  std::vector<Ply_property> properties;
+
+  /// returns the size of one instance in a binary file, or 0 if it has a list.
+  std::size_t fixed_size() const {
+    std::size_t size = 0;
+    for (const Ply_property& property : properties) {
+      if (property.is_list) return 0;
+      size += size_of(property.type);
+    }
+    return size;
+  }
+};
+
+enum class Ply_encoding { ascii, binary_little_endian, binary_big_endian };
+
+struct Ply_header {
+  Ply_encoding encoding = Ply_encoding::ascii;
+  std::vector<Ply_element> elements;
+  const char* data = nullptr;  ///< first byte after `end_header` and its newline
+};
+
+/// parses the header of a PLY file; throws on anything malformed.
+Ply_header parse_header(const std::string& path, const File_buffer& file) {
+  Text_cursor cursor(file.begin(), file.end());
+  if (cursor.next_token_on_line() != "ply") throw file_error(path, "not a PLY file (no 'ply' magic line)");
+  Ply_header header;
+  bool has_format = false;
+  while (true) {
+    cursor.skip_line();
+    if (cursor.at_end()) throw file_error(path, "truncated PLY header (no end_header)");
+    const std::size_t line = cursor.line_number(file.begin());
+    const std::string_view keyword = cursor.next_token_on_line();
+    const auto malformed = [&](const std::string& what) {
+      return file_error(path, "PLY header line " + std::to_string(line) + ": " + what);
+    };
+    if (keyword.empty() || keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "end_header") {
+      cursor.skip_line();
+      header.data = cursor.position();
+      break;
+    }
+    if (keyword == "format") {
+      const std::string_view encoding = cursor.next_token_on_line();
+      if (encoding == "ascii") {
+        header.encoding = Ply_encoding::ascii;
+      } else if (encoding == "binary_little_endian") {
+        header.encoding = Ply_encoding::binary_little_endian;
+      } else if (encoding == "binary_big_endian") {
+        header.encoding = Ply_encoding::binary_big_endian;
+      } else {
+        throw malformed("unknown format '" + std::string(encoding) + "'");
+      }
+      has_format = true;
+    } else if (keyword == "element") {
+      Ply_element element;
+      element.name = std::string(cursor.next_token_on_line());
+      std::int64_t count = -1;
+      if (element.name.empty() || !parse_integer(cursor.next_token_on_line(), count) || count < 0)
+        throw malformed("expected 'element NAME COUNT'");
+      element.count = static_cast<std::size_t>(count);
+      header.elements.push_back(std::move(element));
+    } else if (keyword == "property") {
+      if (header.elements.empty()) throw malformed("property before any element");
+      Ply_property property;
+      std::string_view type = cursor.next_token_on_line();
+      if (type == "list") {
+        property.is_list = true;
+        const auto count_type = parse_scalar_type(cursor.next_token_on_line());
+        if (!count_type || !is_integral(*count_type))
+          throw malformed("list count type must be an integer type");
+        property.count_type = *count_type;
+        type = cursor.next_token_on_line();
+      }
+      const auto value_type = parse_scalar_type(type);
+      if (!value_type) throw malformed("unknown property type '" + std::string(type) + "'");
+      property.type = *value_type;
+      property.name = std::string(cursor.next_token_on_line());
+      if (property.name.empty()) throw malformed("property without a name");
+      header.elements.back().properties.push_back(std::move(property));
+    } else {
+      throw malformed("unknown keyword '" + std::string(keyword) + "'");
+    }
+  }
+  if (!has_format) throw file_error(path, "PLY header has no format line");
+  return header;
+}
+
+constexpr bool host_is_little_endian = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
+
+/// loads a `T` stored at `p`, reversing its bytes if `swap`.
+template <typename T>
+T load(const char* p, bool swap) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, p, sizeof(T));
+  if (swap) std::reverse(bytes, bytes + sizeof(T));
+  T value;
+  std::memcpy(&value, bytes, sizeof(T));
+  return value;
+}
+
+/// loads a value of type `type` stored at `p` as a double.
+double load_double(const char* p, Scalar_type type, bool swap) {
+  switch (type) {
+    case Scalar_type::int8:
+      return load<std::int8_t>(p, false);
+    case Scalar_type::uint8:
+      return load<std::uint8_t>(p, false);
+    case Scalar_type::int16:
+      return load<std::int16_t>(p, swap);
+    case Scalar_type::uint16:
+      return load<std::uint16_t>(p, swap);
+    case Scalar_type::int32:
+      return load<std::int32_t>(p, swap);
+    case Scalar_type::uint32:
+      return load<std::uint32_t>(p, swap);
+    case Scalar_type::float32:
+      return load<float>(p, swap);
+    case Scalar_type::float64:
+      return load<double>(p, swap);
+  }
+  return 0;
+}
+
+/// loads an integer of type `type` stored at `p`.
+std::int64_t load_integer(const char* p, Scalar_type type, bool swap) {
+  switch (type) {
+    case Scalar_type::int8:
+      return load<std::int8_t>(p, false);
+    case Scalar_type::uint8:
+      return load<std::uint8_t>(p, false);
+    case Scalar_type::int16:
+      return load<std::int16_t>(p, swap);
+    case Scalar_type::uint16:
+      return load<std::uint16_t>(p, swap);
+    case Scalar_type::int32:
+      return load<std::int32_t>(p, swap);
+    case Scalar_type::uint32:
+      return load<std::uint32_t>(p, swap);
+    case Scalar_type::float32:
+      return static_cast<std::int64_t>(load<float>(p, swap));
+    case Scalar_type::float64:
+      return static_cast<std::int64_t>(load<double>(p, swap));
+  }
+  return 0;
+}
+
+/// Where each vertex property goes.
+enum class Vertex_target { x, y, z, red, green, blue, column, ignored };
+
+/// What the reader does with the properties of the vertex element.
+struct Vertex_layout {
+  std::vector<Vertex_target> targets;  ///< one per property
+  std::vector<std::size_t> columns;    ///< column of each property whose target is `column`
+  bool has_colors = false;
+};
+
+/// decides where each vertex property goes and creates the attribute columns.
+Vertex_layout make_vertex_layout(const std::string& path, const Ply_element& vertex, Polygon_soup& soup) {
+  Vertex_layout layout;
+  int coordinates = 0, channels = 0;
+  for (const Ply_property& property : vertex.properties) {
+    const std::string& name = property.name;
+    Vertex_target target = Vertex_target::column;
+    if (property.is_list) {
+      target = Vertex_target::ignored;
+    } else if (name == "x" || name == "y" || name == "z") {
+      target = name == "x" ? Vertex_target::x : name == "y" ? Vertex_target::y : Vertex_target::z;
+      ++coordinates;
+    } else if (property.type == Scalar_type::uint8 && (name == "red" || name == "green" || name == "blue")) {
+      target = name == "red"     ? Vertex_target::red
+               : name == "green" ? Vertex_target::green
+                                 : Vertex_target::blue;
+      ++channels;
+    }
+    layout.targets.push_back(target);
+    layout.columns.push_back(soup.attributes.columns.size());
+    if (target == Vertex_target::column) {
+      if (soup.attributes.find(name))
+        throw file_error(path, "PLY vertex property '" + name + "' appears twice");
+      soup.attributes.add(name, std::vector<float>(vertex.count));
+    }
+  }
+  if (coordinates != 3) throw file_error(path, "PLY vertex element lacks one of the properties x, y, z");
+  layout.has_colors = channels == 3;
+  if (layout.has_colors) soup.attributes.colors.assign(vertex.count, {0, 0, 0});
+  if (channels != 0 && channels != 3) {
+    // A lone colour channel is kept as a float column rather than dropped.
+    for (std::size_t p = 0; p < layout.targets.size(); ++p) {
+      const Vertex_target target = layout.targets[p];
+      if (target == Vertex_target::red || target == Vertex_target::green || target == Vertex_target::blue) {
+        layout.targets[p] = Vertex_target::column;
+        layout.columns[p] = soup.attributes.columns.size();
+        soup.attributes.add(vertex.properties[p].name, std::vector<float>(vertex.count));
+      }
+    }
+  }
+  return layout;
+}
+
+/// stores value `value` of property `p` of vertex `v`.
+void store_vertex_value(Polygon_soup& soup, const Vertex_layout& layout, std::size_t p, std::size_t v,
+                        double value, double (&xyz)[3]) {
+  switch (layout.targets[p]) {
+    case Vertex_target::x:
+      xyz[0] = value;
+      break;
+    case Vertex_target::y:
+      xyz[1] = value;
+      break;
+    case Vertex_target::z:
+      xyz[2] = value;
+      break;
+    case Vertex_target::red:
+      soup.attributes.colors[v][0] = static_cast<std::uint8_t>(value);
+      break;
+    case Vertex_target::green:
+      soup.attributes.colors[v][1] = static_cast<std::uint8_t>(value);
+      break;
+    case Vertex_target::blue:
+      soup.attributes.colors[v][2] = static_cast<std::uint8_t>(value);
+      break;
+    case Vertex_target::column:
+      soup.attributes.columns[layout.columns[p]].values[v] = static_cast<float>(value);
+      break;
+    case Vertex_target::ignored:
+      break;
+  }
+}
+
+/// What an element of the file provides: vertices, polygons, triangle strips or nothing we use.
+enum class Element_kind { vertex, face, tristrips, other };
+
+/// classifies `element` and finds its index list (`list_property`) for faces and strips.
+Element_kind classify(const std::string& path, const Ply_element& element, std::size_t& list_property) {
+  if (element.name == "vertex") return Element_kind::vertex;
+  if (element.name != "face" && element.name != "tristrips") return Element_kind::other;
+  for (std::size_t p = 0; p < element.properties.size(); ++p) {
+    const Ply_property& property = element.properties[p];
+    if (property.is_list && (property.name == "vertex_indices" || property.name == "vertex_index")) {
+      if (!is_integral(property.type))
+        throw file_error(path, "PLY " + element.name + " indices must have an integer type");
+      list_property = p;
+      return element.name == "face" ? Element_kind::face : Element_kind::tristrips;
+    }
+  }
+  throw file_error(path, "PLY element '" + element.name + "' has no vertex_indices list");
+}
+
+/// Decodes triangle strips into triangles: -1 restarts a strip, every other triangle is flipped to keep
+/// one orientation, and triangles with a repeated vertex (the strip's joints) are skipped.
+class Strip_decoder {
+ public:
+  explicit Strip_decoder(Polygon_soup& soup) : soup_(soup) {}
+
+  /// adds the next index of the strip.
+  void add(std::int64_t index) {
+    if (index == -1) {
+      count_ = 0;
+      return;
+    }
+    window_[0] = window_[1];
+    window_[1] = window_[2];
+    window_[2] = index;
+    if (++count_ < 3) return;
+    const std::int64_t a = window_[0], b = window_[1], c = window_[2];
+    if (a == b || b == c || a == c) {
+      ++skipped_;
+      return;
+    }
+    if ((count_ - 3) % 2 == 0) {
+      soup_.indices.insert(soup_.indices.end(), {a, b, c});
+    } else {
+      soup_.indices.insert(soup_.indices.end(), {b, a, c});
+    }
+    soup_.end_polygon();
+  }
+  /// ends a strip (one list of the element).
+  void end_list() { count_ = 0; }
+  /// returns the number of degenerate strip triangles skipped.
+  std::size_t skipped() const { return skipped_; }
+
+ private:
+  Polygon_soup& soup_;
+  std::int64_t window_[3] = {0, 0, 0};
+  std::size_t count_ = 0;
+  std::size_t skipped_ = 0;
+};
+
+/// Reads the elements of a binary PLY body.
+class Binary_body_reader {
+ public:
+  Binary_body_reader(const std::string& path, const char* begin, const char* end, bool swap)
+      : path_(path), position_(begin), end_(end), swap_(swap) {}
+
+  /// reads the vertex element into the soup.
+  void read_vertices(const Ply_element& element, Polygon_soup& soup) {
+    const Vertex_layout layout = make_vertex_layout(path_, element, soup);
+    soup.points.reserve(element.count);
+    const std::size_t stride = element.fixed_size();
+    if (stride > 0) require(element, 0, element.count * stride);
+    for (std::size_t v = 0; v < element.count; ++v) {
+      double xyz[3] = {0, 0, 0};
+      for (std::size_t p = 0; p < element.properties.size(); ++p) {
+        const Ply_property& property = element.properties[p];
+        if (property.is_list) {
+          skip_list(element, v, property);
+          continue;
+        }
+        if (stride == 0) require(element, v, size_of(property.type));
+        store_vertex_value(soup, layout, p, v, load_double(position_, property.type, swap_), xyz);
+        position_ += size_of(property.type);
+      }
+      soup.points.emplace_back(xyz[0], xyz[1], xyz[2]);
+    }
+  }
+
+  /// reads a face or tristrips element: the index list goes to `add_index`, other properties are skipped.
+  template <typename AddIndex, typename EndList>
+  void read_lists(const Ply_element& element, std::size_t list_property, AddIndex add_index,
+                  EndList end_list) {
+    for (std::size_t i = 0; i < element.count; ++i) {
+      for (std::size_t p = 0; p < element.properties.size(); ++p) {
+        const Ply_property& property = element.properties[p];
+        if (p != list_property) {
+          if (property.is_list) {
+            skip_list(element, i, property);
+          } else {
+            require(element, i, size_of(property.type));
+            position_ += size_of(property.type);
+          }
+          continue;
+        }
+        const std::size_t count = read_count(element, i, property);
+        const std::size_t item = size_of(property.type);
+        require(element, i, count * item);
+        for (std::size_t k = 0; k < count; ++k, position_ += item)
+          add_index(load_integer(position_, property.type, swap_));
+        end_list();
+      }
+    }
+  }
+
+  /// skips an element we do not use.
+  void skip(const Ply_element& element) {
+    const std::size_t stride = element.fixed_size();
+    if (stride > 0) {
+      require(element, 0, element.count * stride);
+      position_ += element.count * stride;
+      return;
+    }
+    for (std::size_t i = 0; i < element.count; ++i) {
+      for (const Ply_property& property : element.properties) {
+        if (property.is_list) {
+          skip_list(element, i, property);
+        } else {
+          require(element, i, size_of(property.type));
+          position_ += size_of(property.type);
+        }
+      }
+    }
+  }
+
+ private:
+  /// throws unless `bytes` more bytes follow (while reading instance `i` of `element`).
+  void require(const Ply_element& element, std::size_t i, std::size_t bytes) const {
+    const std::size_t left = static_cast<std::size_t>(end_ - position_);
+    if (bytes <= left) return;
+    const std::size_t stride = element.fixed_size();
+    const std::size_t where = stride > 0 && i == 0 ? left / stride : i;
+    throw file_error(path_, "truncated: the header declares " + std::to_string(element.count) + " " +
+                                element.name + " elements but the file ends in " + element.name + " " +
+                                std::to_string(where));
+  }
+
+  /// reads the count of a list.
+  std::size_t read_count(const Ply_element& element, std::size_t i, const Ply_property& property) {
+    require(element, i, size_of(property.count_type));
+    const std::int64_t count = load_integer(position_, property.count_type, swap_);
+    position_ += size_of(property.count_type);
+    if (count < 0)
+      throw file_error(path_, element.name + " " + std::to_string(i) + " has a negative list length");
+    return static_cast<std::size_t>(count);
+  }
+
+  /// skips one list.
+  void skip_list(const Ply_element& element, std::size_t i, const Ply_property& property) {
+    const std::size_t bytes = read_count(element, i, property) * size_of(property.type);
+    require(element, i, bytes);
+    position_ += bytes;
+  }
+
+  const std::string& path_;
+  const char* position_;
+  const char* end_;
+  bool swap_;
+};
+
+/// Reads the elements of an ASCII PLY body.
+class Ascii_body_reader {
+ public:
+  Ascii_body_reader(const std::string& path, const char* begin, const char* end)
+      : path_(path), cursor_(begin, end) {}
+
+  /// reads the vertex element into the soup.
+  void read_vertices(const Ply_element& element, Polygon_soup& soup) {
+    const Vertex_layout layout = make_vertex_layout(path_, element, soup);
+    soup.points.reserve(element.count);
+    for (std::size_t v = 0; v < element.count; ++v) {
+      double xyz[3] = {0, 0, 0};
+      for (std::size_t p = 0; p < element.properties.size(); ++p) {
+        const Ply_property& property = element.properties[p];
+        if (property.is_list) {
+          skip_list(element, v);
+          continue;
+        }
+        store_vertex_value(soup, layout, p, v, read_number(element, v), xyz);
+      }
+      soup.points.emplace_back(xyz[0], xyz[1], xyz[2]);
+    }
+  }
+
+  /// reads a face or tristrips element: the index list goes to `add_index`, other properties are skipped.
+  template <typename AddIndex, typename EndList>
+  void read_lists(const Ply_element& element, std::size_t list_property, AddIndex add_index,
+                  EndList end_list) {
+    for (std::size_t i = 0; i < element.count; ++i) {
+      for (std::size_t p = 0; p < element.properties.size(); ++p) {
+        const Ply_property& property = element.properties[p];
+        if (p != list_property) {
+          if (property.is_list) {
+            skip_list(element, i);
+          } else {
+            read_number(element, i);
+          }
+          continue;
+        }
+        const std::size_t count = read_count(element, i);
+        for (std::size_t k = 0; k < count; ++k) add_index(read_integer(element, i));
+        end_list();
+      }
+    }
+  }
+
+  /// skips an element we do not use.
+  void skip(const Ply_element& element) {
+    for (std::size_t i = 0; i < element.count; ++i) {
+      for (const Ply_property& property : element.properties) {
+        if (property.is_list) {
+          skip_list(element, i);
+        } else {
+          read_number(element, i);
+        }
+      }
+    }
+  }
+
+ private:
+  /// returns the next token, throwing if the file ends (while reading instance `i` of `element`).
+  std::string_view token(const Ply_element& element, std::size_t i) {
+    const std::string_view token = cursor_.next_token();
+    if (token.empty())
+      throw file_error(path_, "truncated: the header declares " + std::to_string(element.count) + " " +
+                                  element.name + " elements but the file ends in " + element.name + " " +
+                                  std::to_string(i));
+    return token;
+  }
+
+  double read_number(const Ply_element& element, std::size_t i) {
+    const std::string_view text = token(element, i);
+    double value = 0;
+    if (!parse_double(text, value))
+      throw file_error(
+          path_, "invalid number '" + std::string(text) + "' in " + element.name + " " + std::to_string(i));
+    return value;
+  }
+
+  std::int64_t read_integer(const Ply_element& element, std::size_t i) {
+    const std::string_view text = token(element, i);
+    std::int64_t value = 0;
+    if (!parse_integer(text, value))
+      throw file_error(
+          path_, "invalid integer '" + std::string(text) + "' in " + element.name + " " + std::to_string(i));
+    return value;
+  }
+
+  std::size_t read_count(const Ply_element& element, std::size_t i) {
+    const std::int64_t count = read_integer(element, i);
+    if (count < 0)
+      throw file_error(path_, element.name + " " + std::to_string(i) + " has a negative list length");
+    return static_cast<std::size_t>(count);
+  }
+
+  void skip_list(const Ply_element& element, std::size_t i) {
+    const std::size_t count = read_count(element, i);
+    for (std::size_t k = 0; k < count; ++k) read_number(element, i);
+  }
+
+  const std::string& path_;
+  Text_cursor cursor_;
+};
+
+/// reads every element of the body with `reader` (binary or ASCII).
+template <typename Reader>
+void read_body(const std::string& path, const Ply_header& header, Reader& reader, Polygon_soup& soup) {
+  bool has_vertices = false;
+  for (const Ply_element& element : header.elements) {
+    std::size_t list_property = 0;
+    switch (classify(path, element, list_property)) {
+      case Element_kind::vertex:
+        if (has_vertices) throw file_error(path, "PLY file has two vertex elements");
+        reader.read_vertices(element, soup);
+        has_vertices = true;
+        break;
+      case Element_kind::face:
+        soup.indices.reserve(soup.indices.size() + 3 * element.count);
+        soup.offsets.reserve(soup.offsets.size() + element.count);
+        reader.read_lists(
+            element, list_property, [&](std::int64_t index) { soup.indices.push_back(index); },
+            [&] { soup.end_polygon(); });
+        break;
+      case Element_kind::tristrips: {
+        Strip_decoder strips(soup);
+        const std::size_t before = soup.number_of_polygons();
+        reader.read_lists(
+            element, list_property,
+            [&](std::int64_t index) {
+              if (index < -1)
+                throw file_error(path, "tristrips contain the invalid index " + std::to_string(index));
+              strips.add(index);
+            },
+            [&] { strips.end_list(); });
+        soup.notes.push_back(
+            "faces decoded from " + std::to_string(element.count) +
+            " triangle strip list(s): " + std::to_string(soup.number_of_polygons() - before) +
+            " triangles, " + std::to_string(strips.skipped()) + " degenerate strip triangles skipped");
+        break;
+      }
+      case Element_kind::other:
+        reader.skip(element);
+        break;
+    }
+  }
+  if (!has_vertices) throw file_error(path, "PLY file has no vertex element");
+}
+
+}  // namespace
+
+void read_ply(const std::string& path, Polygon_soup& soup) {
+  const File_buffer file(path);
+  const Ply_header header = parse_header(path, file);
+  if (header.encoding == Ply_encoding::ascii) {
+    soup.format = "ply-ascii";
+    Ascii_body_reader reader(path, header.data, file.end());
+    read_body(path, header, reader, soup);
+  } else {
+    soup.format = "ply-binary";
+    const bool is_little = header.encoding == Ply_encoding::binary_little_endian;
+    Binary_body_reader reader(path, header.data, file.end(), is_little != host_is_little_endian);
+    read_body(path, header, reader, soup);
+  }
+}
+
+}  // namespace prominent::io::internal

@@ -1,0 +1,446 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of include/prominent/io/mesh_io.h and mesh_report.h: every format reads the same octahedron,
+// properties survive a round trip bit for bit, strips keep their winding, soups are repaired and say so,
+// malformed files fail with one line naming the file and the problem, writes are atomic and safe.
+
+#include <prominent/io/mesh_io.h>
+#include <prominent/io/mesh_report.h>
+
+#include "support/test_meshes.h"
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using prominent::io::Mesh;
+using prominent::io::Mesh_io_error;
+using prominent::io::Point_3;
+using prominent::io::Read_report;
+using prominent::io::Vertex_table;
+
+const std::string data_dir = PROMINENT_TEST_DATA_DIR;
+
+/// the octahedron of test/data: its vertex quality property and colours.
+const std::vector<float> octahedron_quality{0.5f, 1.5f, 2.25f, -3.f, 4.f, 0.125f};
+const std::vector<std::array<std::uint8_t, 3>> octahedron_colors{{255, 0, 0},  {0, 255, 0},    {0, 0, 255},
+                                                                 {10, 20, 30}, {200, 100, 50}, {1, 2, 3}};
+
+/// A fresh directory under the system temporary directory, removed at the end of the test.
+class Temporary_directory {
+ public:
+  Temporary_directory() {
+    std::random_device device;
+    path_ = fs::temp_directory_path() / ("prominent_mesh_io_test_" + std::to_string(device()));
+    fs::create_directories(path_);
+  }
+  ~Temporary_directory() { fs::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  /// returns the names of the files in the directory.
+  std::vector<std::string> listing() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(path_)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+ private:
+  fs::path path_;
+};
+
+/// writes `bytes` to `path`.
+void write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+}
+
+/// returns the bytes of `path`.
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+using Triangle = std::array<Point_3, 3>;
+
+/// returns the faces of `mesh` as point triples, each rotated to start at its smallest point (which keeps
+/// the orientation), sorted.
+std::vector<Triangle> oriented_triangles(const Mesh& mesh) {
+  std::vector<Triangle> triangles;
+  for (const auto f : mesh.faces()) {
+    Triangle t;
+    std::size_t k = 0;
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) t[k++] = mesh.point(v);
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    triangles.push_back(t);
+  }
+  std::sort(triangles.begin(), triangles.end());
+  return triangles;
+}
+
+/// returns the points of `mesh` in vertex order.
+std::vector<Point_3> points_of(const Mesh& mesh) {
+  std::vector<Point_3> points;
+  for (const auto v : mesh.vertices()) points.push_back(mesh.point(v));
+  return points;
+}
+
+/// returns the faces of `mesh` as vertex index triples in face order.
+std::vector<std::array<std::size_t, 3>> faces_of(const Mesh& mesh) {
+  std::vector<std::array<std::size_t, 3>> faces;
+  for (const auto f : mesh.faces()) {
+    std::array<std::size_t, 3> face{};
+    std::size_t k = 0;
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) face[k++] = v.idx();
+    faces.push_back(face);
+  }
+  return faces;
+}
+
+/// returns the message of the `Mesh_io_error` that reading `path` throws ("" if none).
+std::string read_error(const std::string& path, const prominent::io::Read_options& options = {}) {
+  Mesh mesh;
+  try {
+    prominent::io::read_mesh(path, mesh, nullptr, options);
+  } catch (const Mesh_io_error& error) {
+    return error.what();
+  }
+  return {};
+}
+
+/// returns a unit sphere mesh with `levels` subdivisions of the icosahedron.
+Mesh make_sphere_mesh(int levels) {
+  return prominent::test::build_mesh<Mesh>(prominent::test::make_sphere(1., levels));
+}
+
+TEST(MeshIo, EveryFormatReadsTheSameOctahedron) {
+  Mesh reference;
+  const Read_report off = prominent::io::read_mesh(data_dir + "/octahedron.off", reference);
+  ASSERT_EQ(reference.number_of_vertices(), 6u);
+  ASSERT_EQ(reference.number_of_faces(), 8u);
+  EXPECT_EQ(off.format, "off");
+  EXPECT_FALSE(off.repaired);
+  for (const std::string name : {"octahedron.obj", "octahedron.stl", "octahedron_ascii.ply",
+                                 "octahedron_binary_le.ply", "octahedron_binary_be.ply"}) {
+    SCOPED_TRACE(name);
+    Mesh mesh;
+    const Read_report report = prominent::io::read_mesh(data_dir + "/" + name, mesh);
+    EXPECT_FALSE(report.repaired);
+    EXPECT_TRUE(report.vertex_order_preserved);
+    EXPECT_EQ(report.input_polygons, 8u);
+    EXPECT_EQ(oriented_triangles(mesh), oriented_triangles(reference));
+    // STL has no shared vertices: its vertex order is that of first use, not the file's list.
+    if (std::string(name) != "octahedron.stl") {
+      EXPECT_EQ(points_of(mesh), points_of(reference));
+      EXPECT_EQ(faces_of(mesh), faces_of(reference));
+    }
+  }
+}
+
+TEST(MeshIo, ReadsPlyVertexPropertiesAndColours) {
+  for (const std::string name :
+       {"octahedron_ascii.ply", "octahedron_binary_le.ply", "octahedron_binary_be.ply"}) {
+    SCOPED_TRACE(name);
+    Mesh mesh;
+    Vertex_table table;
+    prominent::io::read_mesh(data_dir + "/" + name, mesh, &table);
+    ASSERT_EQ(table.columns.size(), 1u);
+    const Vertex_table::Column* quality = table.find("quality");
+    ASSERT_NE(quality, nullptr);
+    EXPECT_EQ(quality->values, octahedron_quality);
+    if (std::string(name) == "octahedron_binary_be.ply") {
+      EXPECT_TRUE(table.colors.empty());
+    } else {
+      EXPECT_EQ(table.colors, octahedron_colors);
+    }
+  }
+}
+
+TEST(MeshIo, RoundTripsEveryVertexProperty) {
+  // Sphere points are not floats, so the writer must keep them as doubles; values include extremes.
+  const Mesh mesh = make_sphere_mesh(2);
+  const std::size_t n = mesh.number_of_vertices();
+  std::mt19937 random(3);
+  std::uniform_real_distribution<float> uniform(-1e3f, 1e3f);
+  Vertex_table table;
+  for (const std::string name : {"k1", "k2", "t1_x", "mean_curvature"}) {
+    std::vector<float> values(n);
+    for (float& value : values) value = uniform(random);
+    table.add(name, std::move(values));
+  }
+  std::vector<float> extremes(n, 0.f);
+  extremes[0] = std::numeric_limits<float>::max();
+  extremes[1] = std::numeric_limits<float>::denorm_min();
+  extremes[2] = -0.f;
+  extremes[3] = std::numeric_limits<float>::quiet_NaN();
+  table.add("extremes", extremes);
+  for (std::size_t v = 0; v < n; ++v)
+    table.colors.push_back({std::uint8_t(v % 256), std::uint8_t((7 * v) % 256), std::uint8_t(255 - v % 256)});
+
+  Temporary_directory directory;
+  const std::string path = directory.file("sphere.ply");
+  prominent::io::write_mesh(path, mesh, table);
+  Mesh read;
+  Vertex_table read_table;
+  const Read_report report = prominent::io::read_mesh(path, read, &read_table);
+  EXPECT_EQ(report.format, "ply-binary");
+  EXPECT_EQ(points_of(read), points_of(mesh));
+  EXPECT_EQ(faces_of(read), faces_of(mesh));
+  ASSERT_EQ(read_table.columns.size(), table.columns.size());
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    EXPECT_EQ(read_table.columns[c].name, table.columns[c].name);
+    ASSERT_EQ(read_table.columns[c].values.size(), n);
+    EXPECT_EQ(
+        std::memcmp(read_table.columns[c].values.data(), table.columns[c].values.data(), n * sizeof(float)),
+        0)
+        << table.columns[c].name << " differs bitwise";
+  }
+  EXPECT_EQ(read_table.colors, table.colors);
+  EXPECT_EQ(directory.listing(), std::vector<std::string>{"sphere.ply"});  // no temporary left behind
+}
+
+TEST(MeshIo, RoundTripsGeometryThroughOffObjAndStl) {
+  const Mesh mesh = make_sphere_mesh(1);
+  Temporary_directory directory;
+  for (const std::string extension : {".off", ".obj"}) {
+    const std::string path = directory.file("sphere" + extension);
+    prominent::io::write_mesh(path, mesh);
+    Mesh read;
+    prominent::io::read_mesh(path, read);
+    EXPECT_EQ(points_of(read), points_of(mesh)) << extension << " must keep doubles exactly";
+    EXPECT_EQ(faces_of(read), faces_of(mesh)) << extension;
+  }
+  const std::string path = directory.file("sphere.stl");
+  prominent::io::write_mesh(path, mesh);
+  Mesh read;
+  prominent::io::read_mesh(path, read);
+  ASSERT_EQ(read.number_of_vertices(), mesh.number_of_vertices());
+  ASSERT_EQ(read.number_of_faces(), mesh.number_of_faces());
+  const double float_tolerance = 1e-7;  // STL stores floats
+  const auto expected = oriented_triangles(mesh);
+  const auto actual = oriented_triangles(read);
+  for (std::size_t f = 0; f < expected.size(); ++f)
+    for (std::size_t k = 0; k < 3; ++k)
+      EXPECT_LT(std::sqrt(CGAL::squared_distance(expected[f][k], actual[f][k])), float_tolerance);
+}
+
+TEST(MeshIo, DecodesTriangleStripsWithAlternatingWinding) {
+  Mesh strips, reference;
+  const Read_report report = prominent::io::read_mesh(data_dir + "/octahedron_tristrips.ply", strips);
+  prominent::io::read_mesh(data_dir + "/octahedron.off", reference);
+  EXPECT_EQ(report.input_polygons, 8u);  // 13 strip triangles, 5 of them degenerate joints
+  EXPECT_FALSE(report.repaired);
+  EXPECT_EQ(oriented_triangles(strips), oriented_triangles(reference));
+  const double octahedron_volume = 4. / 3.;
+  EXPECT_NEAR(CGAL::Polygon_mesh_processing::volume(strips), octahedron_volume, 1e-12);  // outward
+}
+
+TEST(MeshIo, TriangulatesPolygonsKeepingVertices) {
+  Mesh mesh;
+  const Read_report report = prominent::io::read_mesh(data_dir + "/cube_quads.off", mesh);
+  EXPECT_EQ(report.input_polygons, 6u);
+  EXPECT_EQ(report.triangulated_polygons, 6u);
+  EXPECT_FALSE(report.repaired);
+  EXPECT_TRUE(report.vertex_order_preserved);
+  EXPECT_EQ(mesh.number_of_vertices(), 8u);
+  EXPECT_EQ(mesh.number_of_faces(), 12u);
+  EXPECT_TRUE(CGAL::is_closed(mesh));
+  EXPECT_NEAR(CGAL::Polygon_mesh_processing::area(mesh), 6., 1e-12);
+  EXPECT_NEAR(CGAL::Polygon_mesh_processing::volume(mesh), 1., 1e-12);
+  EXPECT_EQ(mesh.point(Mesh::Vertex_index(6)), Point_3(1, 1, 1));
+}
+
+TEST(MeshIo, ReportsTheRepairOfANonManifoldSoup) {
+  // Two triangles touching at one vertex, the first one stored twice.
+  Mesh mesh;
+  const Read_report report = prominent::io::read_mesh(data_dir + "/bowtie_nonmanifold.off", mesh);
+  EXPECT_TRUE(report.repaired);
+  EXPECT_FALSE(report.vertex_order_preserved);
+  EXPECT_EQ(mesh.number_of_faces(), 2u);
+  EXPECT_EQ(mesh.number_of_vertices(), 6u);  // the pinched vertex duplicated
+  EXPECT_EQ(report.repairs,
+            (std::vector<std::string>{"1 duplicate polygons removed",
+                                      "1 points duplicated to make non-manifold vertices manifold"}));
+  prominent::io::Read_options strict;
+  strict.allow_repair = false;
+  EXPECT_NE(read_error(data_dir + "/bowtie_nonmanifold.off", strict).find("repair is disabled"),
+            std::string::npos);
+}
+
+TEST(MeshIo, CarriesPropertiesThroughARepair) {
+  // A soup needing repair (a duplicate point) keeps each vertex's property value.
+  Temporary_directory directory;
+  const std::string path = directory.file("welded.ply");
+  write_file(path,
+             "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+             "property float id\nelement face 3\nproperty list uchar int vertex_indices\nend_header\n"
+             "0 0 0 10\n1 0 0 11\n0 1 0 12\n1 1 0 13\n1 0 0 14\n3 0 1 2\n3 4 3 2\n3 0 1 2\n");
+  Mesh mesh;
+  Vertex_table table;
+  const Read_report report = prominent::io::read_mesh(path, mesh, &table);
+  ASSERT_TRUE(report.repaired);
+  EXPECT_FALSE(report.vertex_order_preserved);
+  ASSERT_EQ(mesh.number_of_vertices(), 4u);
+  const Vertex_table::Column* id = table.find("id");
+  ASSERT_NE(id, nullptr);
+  ASSERT_EQ(id->values.size(), 4u);
+  for (const auto v : mesh.vertices()) {
+    const Point_3& p = mesh.point(v);
+    const float expected = p == Point_3(0, 0, 0)   ? 10
+                           : p == Point_3(1, 0, 0) ? 11
+                           : p == Point_3(0, 1, 0) ? 12
+                                                   : 13;
+    EXPECT_EQ(id->values[v.idx()], expected) << p;
+  }
+}
+
+TEST(MeshIo, DecidesLikeCgalWhetherASoupIsAMesh) {
+  Temporary_directory directory;
+  const std::vector<std::pair<std::string, std::string>> soups{
+      {"flipped", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 2 3\n"},
+      {"tetrahedron", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+      {"fin", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n"},
+      {"repeated", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 1 3\n"},
+      {"strip", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 2 1 3\n"},
+  };
+  std::vector<std::string> paths;
+  for (const auto& [name, text] : soups) {
+    paths.push_back(directory.file(name + ".off"));
+    write_file(paths.back(), text);
+  }
+  for (const std::string name : {"octahedron.off", "cube_quads.off", "bowtie_nonmanifold.off"})
+    paths.push_back(data_dir + "/" + name);
+  for (const std::string& path : paths) {
+    SCOPED_TRACE(path);
+    std::vector<Point_3> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    ASSERT_TRUE(CGAL::IO::read_polygon_soup(path, points, polygons));
+    const bool is_mesh = CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
+    Mesh mesh;
+    EXPECT_EQ(prominent::io::read_mesh(path, mesh).repaired, !is_mesh);
+  }
+}
+
+TEST(MeshIo, MalformedFilesFailWithOneLineNamingFileAndProblem) {
+  Temporary_directory directory;
+  const std::string ply_head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string binary = read_file(data_dir + "/octahedron_binary_le.ply");
+  struct Case {
+    std::string name, bytes, expected;
+  };
+  const std::vector<Case> cases{
+      {"nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "vertex 1 has a non-finite y"},
+      {"inf.ply", ply_head + "0 0 0\n1 0 0\n0 inf 0\n3 0 1 2\n", "vertex 2 has a non-finite y"},
+      {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "face 0 refers to vertex 7"},
+      {"negative.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 -2 1\n",
+       "face 0 has the negative vertex index -2"},
+      {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "face 1 refers to vertex 4"},
+      {"relative.obj", "v 0 0 0\nv 1 0 0\nf 1 2 -3\n", "reaches before the first vertex"},
+      {"truncated.ply", binary.substr(0, binary.size() - 40), "truncated"},
+      {"truncated.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n", "truncated"},
+      {"empty.ply", "", "empty file"},
+      {"mesh.xyz", "0 0 0\n", "unknown file extension '.xyz'"},
+      {"points.ply",
+       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+       "property float z\nend_header\n0 0 0\n",
+       "no faces"},
+      {"edge.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "face 0 has 2 vertices"},
+      {"header.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "no end_header"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string path = directory.file(c.name);
+    write_file(path, c.bytes);
+    const std::string message = read_error(path);
+    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_EQ(read_file(path), c.bytes);
+  }
+  const std::string missing = directory.file("missing.off");
+  EXPECT_NE(read_error(missing).find(missing + ": cannot open: No such file"), std::string::npos);
+}
+
+TEST(MeshIo, WritesAtomicallyAndRefusesTheInput) {
+  Temporary_directory directory;
+  const std::string input = directory.file("input.ply");
+  write_file(input, read_file(data_dir + "/octahedron_binary_le.ply"));
+  const std::string original = read_file(input);
+  Mesh mesh;
+  prominent::io::read_mesh(input, mesh);
+  prominent::io::Write_options options;
+  options.refuse_path = input;
+  fs::create_hard_link(input, directory.file("link.ply"));
+  for (const std::string& target : {input, directory.file("./input.ply"), directory.file("link.ply")}) {
+    SCOPED_TRACE(target);
+    EXPECT_THROW(prominent::io::write_mesh(target, mesh, {}, options), Mesh_io_error);
+    EXPECT_EQ(read_file(input), original);
+  }
+  Vertex_table wrong;
+  wrong.add("k1", std::vector<float>(5));  // the mesh has 6 vertices
+  EXPECT_THROW(prominent::io::write_mesh(directory.file("out.ply"), mesh, wrong), Mesh_io_error);
+  EXPECT_THROW(prominent::io::write_mesh(directory.file("missing/out.ply"), mesh), Mesh_io_error);
+  EXPECT_THROW(prominent::io::write_mesh(directory.file("out.xyz"), mesh), Mesh_io_error);
+  EXPECT_EQ(directory.listing(), (std::vector<std::string>{"input.ply", "link.ply"}));
+  prominent::io::write_mesh(directory.file("out.ply"), mesh, {}, options);
+  EXPECT_TRUE(fs::exists(directory.file("out.ply")));
+}
+
+TEST(MeshReport, CountsWhatIsWrongOnSoupAndMesh) {
+  const prominent::io::Mesh_report octahedron =
+      prominent::io::compute_mesh_report(data_dir + "/octahedron.off");
+  EXPECT_EQ(octahedron.mesh.vertices, 6u);
+  EXPECT_EQ(octahedron.mesh.edges, 12u);
+  EXPECT_EQ(octahedron.mesh.border_edges, 0u);
+  EXPECT_EQ(octahedron.mesh.connected_components, 1u);
+  EXPECT_NEAR(octahedron.mesh.median_edge_length, std::sqrt(2.), 1e-12);
+  EXPECT_EQ(octahedron.mesh.bounding_box.min, (std::array<double, 3>{-1, -1, -1}));
+  EXPECT_TRUE(octahedron.problems.empty());
+  EXPECT_TRUE(octahedron.full_repair.empty());
+
+  const prominent::io::Mesh_report bowtie =
+      prominent::io::compute_mesh_report(data_dir + "/bowtie_nonmanifold.off");
+  EXPECT_EQ(bowtie.soup.points, 5u);
+  EXPECT_EQ(bowtie.soup.polygons, 3u);
+  EXPECT_EQ(bowtie.soup.non_manifold_vertices, 1u);
+  EXPECT_EQ(bowtie.soup.duplicate_polygons, 1u);
+  EXPECT_EQ(bowtie.soup.connected_components, 1u);  // through the shared vertex
+  EXPECT_EQ(bowtie.mesh.connected_components, 2u);  // through edges, after the vertex is split
+  EXPECT_EQ(bowtie.mesh.boundary_loops, 2u);
+  EXPECT_EQ(bowtie.mesh.border_edges, 6u);
+  EXPECT_TRUE(bowtie.read.repaired);
+
+  // A degenerate (collinear) triangle and an isolated and a duplicate point.
+  Temporary_directory directory;
+  const std::string path = directory.file("degenerate.off");
+  write_file(path, "OFF\n6 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n5 5 5\n0 1 0\n3 0 1 2\n3 0 1 3\n");
+  const prominent::io::Mesh_report degenerate = prominent::io::compute_mesh_report(path);
+  EXPECT_EQ(degenerate.soup.degenerate_polygons, 1u);
+  EXPECT_EQ(degenerate.mesh.degenerate_faces, 1u);
+  EXPECT_EQ(degenerate.soup.isolated_points, 2u);
+  EXPECT_EQ(degenerate.soup.duplicate_points, 1u);
+
+  const nlohmann::json json = nlohmann::json::parse(prominent::io::write_mesh_report_json(bowtie));
+  EXPECT_EQ(json["soup"]["non_manifold_vertices"], 1);
+  EXPECT_EQ(json["mesh"]["faces"], 2);
+  EXPECT_EQ(json["read"]["repaired"], true);
+  EXPECT_EQ(json["problems"].size(), bowtie.problems.size());
+}
+
+}  // namespace
