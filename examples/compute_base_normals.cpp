@@ -1,0 +1,42 @@
+// Estimates the normals of the smooth base under a relief (the surface without its details).
+// Usage: compute_base_normals [mesh.off]   (default: a bumpy plane built in code)
+#include <prominent/compute_base_normals.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Vertex = Mesh::Vertex_index;
+
+int main(int argc, char* argv[]) {
+  Mesh mesh;
+  if (argc > 1) {
+    if (!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh)) {
+      std::cerr << "Invalid input file." << std::endl;
+      return EXIT_FAILURE;
+    }
+  } else {  // bumps two edges high on a plane: the base normal is (0, 0, 1) everywhere
+    CGAL::make_grid(
+        60, 60, mesh,
+        [](std::size_t i, std::size_t j) {
+          return Kernel::Point_3(double(i), double(j),
+                                 2 * std::sin(0.5 * double(i)) * std::sin(0.4 * double(j)));
+        },
+        true);
+  }
+  auto base_normals = mesh.add_property_map<Vertex, Kernel::Vector_3>("v:base_normal").first;
+  const prominent::Base_normals_result result = prominent::compute_base_normals(
+      mesh, base_normals, prominent::parameters::base_scale(prominent::edge_lengths(6)));
+  std::cout << "sigma_b " << result.base_scale << " (6 l), " << result.number_of_degenerate
+            << " degenerate\n";
+  const Vertex center(30 * 61 + 30);
+  std::cout << "base normal at the centre: (" << base_normals[center] << ")\n";
+  return EXIT_SUCCESS;
+}

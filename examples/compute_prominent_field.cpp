@@ -1,0 +1,46 @@
+// Computes the prominent field of a relief: a smooth line field perpendicular to its feature curves.
+// Usage: compute_prominent_field [mesh.off]   (default: a stamped step built in code)
+#include <prominent/compute_prominent_field.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Vertex = Mesh::Vertex_index;
+
+int main(int argc, char* argv[]) {
+  Mesh mesh;
+  if (argc > 1) {
+    if (!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh)) {
+      std::cerr << "Invalid input file." << std::endl;
+      return EXIT_FAILURE;
+    }
+  } else {  // a disc-shaped stamp 3 edges high on a plane
+    CGAL::make_grid(
+        80, 80, mesh,
+        [](std::size_t i, std::size_t j) {
+          const double x = double(i) - 40, y = double(j) - 40;
+          return Kernel::Point_3(x, y, 1.5 * (1 - std::tanh((std::hypot(x, y) - 20) / 1.5)));
+        },
+        true);
+  }
+
+  auto field = mesh.add_property_map<Vertex, Kernel::Vector_3>("v:prominent").first;
+  auto beta = mesh.add_property_map<Vertex, double>("v:beta").first;
+  const prominent::Prominent_field_result result =
+      prominent::compute_prominent_field(mesh, field, prominent::parameters::beta_map(beta));
+
+  std::cout << (result.is_solved ? "solved" : "NOT solved") << ", relative residual "
+            << result.field.relative_residual << ", " << result.field.number_of_constrained << " of "
+            << result.number_of_vertices << " vertices on features\n";
+  const Vertex v(Vertex(40 * 81 + 60));  // on the step of the default stamp, at (20, 0)
+  std::cout << "direction at vertex " << v << ": (" << field[v] << ")\n";
+  return result.is_solved ? EXIT_SUCCESS : EXIT_FAILURE;
+}
