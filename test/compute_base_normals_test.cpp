@@ -245,6 +245,172 @@ TYPED_TEST(BaseNormals, AreInvariantUnderRotationTranslationAndScaling) {
   }
 }
 
+/// the base normals by the definition (METHOD.md §2), face by face: the Gaussian-weighted area normals of
+/// the faces reached from the faces incident to each vertex through edge-adjacent faces whose centroid is
+/// within 2 sigma of it.
+template <typename Mesh>
+std::vector<Eigen::Vector3d> brute_force_base_normals(const Mesh& mesh, double sigma) {
+  const auto points = points_of(mesh);
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> index;
+  for (auto v : vertices(mesh)) index.emplace(v, index.size());
+  std::vector<std::array<std::size_t, 3>> triangles;
+  for (auto f : faces(mesh)) {
+    std::array<std::size_t, 3> t{};
+    int k = 0;
+    for (auto v : vertices_around_face(halfedge(f, mesh), mesh)) t[k++] = index.at(v);
+    triangles.push_back(t);
+  }
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> edge_faces;
+  std::vector<std::vector<std::size_t>> vertex_faces(points.size());
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+    for (int e = 0; e < 3; ++e) {
+      edge_faces[std::minmax(triangles[f][e], triangles[f][(e + 1) % 3])].push_back(f);
+      vertex_faces[triangles[f][e]].push_back(f);
+    }
+  std::vector<Eigen::Vector3d> centroids, area_normals;
+  for (const auto& t : triangles) {
+    centroids.push_back((points[t[0]] + points[t[1]] + points[t[2]]) / 3);
+    area_normals.push_back(0.5 * (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]));
+  }
+  std::vector<Eigen::Vector3d> normals;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::vector<bool> is_reached(triangles.size(), false);
+    std::vector<std::size_t> queue = vertex_faces[i];
+    for (std::size_t f : queue) is_reached[f] = true;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const std::size_t f = queue[k];
+      sum += std::exp(-(centroids[f] - points[i]).squaredNorm() / (2 * sigma * sigma)) * area_normals[f];
+      for (int e = 0; e < 3; ++e)
+        for (std::size_t g : edge_faces[std::minmax(triangles[f][e], triangles[f][(e + 1) % 3])])
+          if (!is_reached[g] && (centroids[g] - points[i]).norm() <= 2 * sigma) {
+            is_reached[g] = true;
+            queue.push_back(g);
+          }
+    }
+    normals.push_back(sum.normalized());
+  }
+  return normals;
+}
+
+/// a relief over a gently curved base: strokes of width ~2 l and height ~l tilt the surface normals by
+/// up to ~40 degrees.
+double relief(double x, double y) {
+  const double stroke = std::max(0., std::cos(1.3 * x + 0.5 * y)) * std::sin(0.35 * y - 0.2 * x);
+  return 0.004 * (x * x - 0.5 * y * y) + 0.9 * stroke * stroke;
+}
+
+/// runs the patch sums of the base normals (the path of large meshes) whatever the mesh size.
+template <typename Mesh>
+std::vector<Eigen::Vector3d> patch_sum_base_normals(const Mesh& mesh, double sigma, int threads,
+                                                    prominent::Base_normals_result& result) {
+  namespace internal = prominent::internal;
+  const auto flat = internal::make_flat_mesh(mesh, get(CGAL::vertex_point, mesh),
+                                             get(CGAL::dynamic_vertex_property_t<internal::Index>(), mesh));
+  const internal::Base_normal_estimator<internal::Flat_mesh<Mesh>> estimator(
+      flat, sigma, internal::Base_normal_summation::by_patches);
+  result = prominent::Base_normals_result();
+  return estimator.run(threads, {}, result);
+}
+
+TYPED_TEST(BaseNormals, AgreeWithTheFaceByFaceDefinition) {
+  // small meshes get the definition itself; the patch sums differ from it mostly by the cut of whole
+  // patches at 2 sigma_b: 0.11 degrees median, 0.5 at the 99th percentile on the synthetic reliefs
+  constexpr double rounding_tolerance = 1e-9, median_tolerance = 0.5 * degree,
+                   percentile_tolerance = 2 * degree;
+  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(61, 0.3, 13, relief));
+  prominent::Base_normals_result result;
+  const auto normals = base_normals(mesh, result);
+  EXPECT_FALSE(result.is_summed_by_patches);
+  const auto expected = brute_force_base_normals(mesh, result.base_scale);
+  ASSERT_EQ(normals.size(), expected.size());
+  double largest = 0;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    largest = std::max(largest, angle_between(normals[i], expected[i]));
+  EXPECT_LT(largest, rounding_tolerance);
+
+  const auto patch_sums = patch_sum_base_normals(mesh, result.base_scale, 0, result);
+  EXPECT_TRUE(result.is_summed_by_patches);
+  std::vector<double> angles;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    angles.push_back(angle_between(patch_sums[i], expected[i]));
+  std::sort(angles.begin(), angles.end());
+  EXPECT_LT(angles[angles.size() / 2], median_tolerance);
+  EXPECT_LT(angles[angles.size() * 99 / 100], percentile_tolerance);
+  EXPECT_LT(result.mean_patches_per_vertex, result.mean_faces_per_vertex / 10);  // the point of patches
+  EXPECT_EQ(result.number_of_degenerate, 0u);
+}
+
+TYPED_TEST(BaseNormals, AreNearlyRadialOnSphereWhenSummedByPatches) {
+  // sigma_b = 0.47 R: the faces at 2 sigma_b are tilted by 54 degrees, and cutting whole patches there
+  // tilts the sum by up to 1.5 degrees (the face sums: 0.1)
+  constexpr double tolerance = 2.5 * degree;
+  const TypeParam mesh = to_mesh<TypeParam>(make_sphere(4));
+  prominent::Base_normals_result result;
+  base_normals(mesh, result);
+  const auto normals = patch_sum_base_normals(mesh, result.base_scale, 0, result);
+  const auto points = points_of(mesh);
+  double largest = 0;
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    EXPECT_NEAR(normals[i].norm(), 1., 1e-12);
+    largest = std::max(largest, angle_between(normals[i], points[i]));
+  }
+  EXPECT_LT(largest, tolerance);
+}
+
+TYPED_TEST(BaseNormals, IgnoreFacesCloseOnlyInSpaceWhenSummedByPatches) {
+  Soup sheets = make_height_field(21, 0.2, 3, [](double, double) { return 0.1; });
+  const Soup bottom = make_height_field(21, 0.2, 4, [](double, double) { return -0.1; });
+  const std::size_t offset = sheets.points.size();
+  sheets.points.insert(sheets.points.end(), bottom.points.begin(), bottom.points.end());
+  for (auto f : bottom.triangles) sheets.triangles.push_back({f[0] + offset, f[2] + offset, f[1] + offset});
+  const TypeParam mesh = to_mesh<TypeParam>(sheets);
+  prominent::Base_normals_result result;
+  base_normals(mesh, result);
+  const auto normals = patch_sum_base_normals(mesh, result.base_scale, 0, result);
+  const auto points = points_of(mesh);
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const Eigen::Vector3d expected(0, 0, points[i].z() > 0 ? 1 : -1);
+    EXPECT_LT(angle_between(normals[i], expected), 1e-9);
+  }
+}
+
+TYPED_TEST(BaseNormals, AreInvariantUnderRotationTranslationAndScalingWhenSummedByPatches) {
+  constexpr double tolerance = 1e-9;  // radians: the patches are the same, only rounding differs
+  const Soup soup = make_height_field(25, 0.3, 11, bump);
+  const TypeParam mesh = to_mesh<TypeParam>(soup);
+  prominent::Base_normals_result result;
+  base_normals(mesh, result);
+  const double sigma = result.base_scale;
+  const auto reference = patch_sum_base_normals(mesh, sigma, 1, result);
+  const Eigen::Matrix3d rotation =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix();
+  for (double scale : {1e-3, 1e3}) {
+    const TypeParam moved = to_mesh<TypeParam>(soup, [&](const Eigen::Vector3d& p) {
+      return Eigen::Vector3d(scale * (rotation * p) + Eigen::Vector3d(5, -3, 2));
+    });
+    const auto normals = patch_sum_base_normals(moved, scale * sigma, 1, result);
+    double largest = 0;
+    for (std::size_t i = 0; i < normals.size(); ++i)
+      largest = std::max(largest, angle_between(normals[i], rotation * reference[i]));
+    EXPECT_LT(largest, tolerance) << "scale " << scale;
+  }
+}
+
+TYPED_TEST(BaseNormals, AreIdenticalForAnyThreadCountWhenSummedByPatches) {
+  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(45, 0.3, 5, relief));
+  prominent::Base_normals_result result;
+  base_normals(mesh, result);
+  const double sigma = result.base_scale;
+  const auto one = patch_sum_base_normals(mesh, sigma, 1, result);
+  const auto two = patch_sum_base_normals(mesh, sigma, 2, result);
+  const auto any = patch_sum_base_normals(mesh, sigma, 0, result);
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i], two[i]);
+    EXPECT_EQ(one[i], any[i]);
+  }
+}
+
 TYPED_TEST(BaseNormals, AreIdenticalForAnyThreadCount) {
   const TypeParam mesh = to_mesh<TypeParam>(make_height_field(45, 0.3, 5, bump));
   prominent::Base_normals_result result;
