@@ -44,9 +44,10 @@ struct Relief_directions_result {
 
 namespace internal {
 
-/// default R in units of l: the 2-3 ring, about 20 neighbours on a regular mesh, enough for the 10
-/// unknowns of the cubic and small enough to stay local (METHOD.md §2); the benchmark will set it.
-constexpr double default_fit_radius_factor = 2.5;
+/// default R in units of l: a 3.5 l disk holds ~40 neighbours, which averages scanner noise of 0.3 l
+/// out of the step fit while staying inside a feature's width; chosen by the field benchmark (a 2.5 l
+/// disk gave a 2 degrees larger median error at noise 0.3 l, benchmark/RESULTS.md).
+constexpr double default_fit_radius_factor = 3.5;
 /// a neighbourhood too small for a cubic grows by this factor, at most this many times.
 constexpr double fit_radius_widening_factor = 1.5;
 constexpr int maximal_fit_radius_widenings = 2;

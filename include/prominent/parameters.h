@@ -44,7 +44,7 @@ enum base_scale_t { base_scale };
 /// computed with `compute_base_normals` when absent.
 enum base_normal_map_t { base_normal_map };
 /// the radius R of the local height image and of the step-edge disk (METHOD.md §2-3), a `Length`;
-/// neighbours are gathered by connectivity within it; default `edge_lengths(2.5)`.
+/// neighbours are gathered by connectivity within it; default `edge_lengths(3.5)`.
 enum fit_radius_t { fit_radius };
 /// output: a writable vertex property map receiving the relative step-edge residual eps_r in [0, 1]
 /// (`FT`; 0 for a perfect step, 1 where there is no relief or the fit failed).
