@@ -1,7 +1,8 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end tests of the `prominent` executable: exit codes, the one-line error naming the file and the
-// problem, no output written and the input untouched on failure, `info --json` counts, and a curvature
-// output that parses with every documented property and the curvature of a sphere.
+// problem, no output written and the input untouched on failure, `info --json` counts, a curvature
+// output that parses with every documented property and the curvature of a sphere, and a field output
+// with every documented property, unit tangent directions perpendicular to a straight step edge.
 
 #include <prominent/io/mesh_io.h>
 
@@ -10,12 +11,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -289,6 +292,256 @@ TEST(Cli, CurvatureWritesEveryPropertyWithTheCurvatureOfASphere) {
   prominent::io::read_mesh(output, mesh, &degree_two);
   EXPECT_EQ(degree_two.find("b0"), nullptr) << "no third-order coefficients below degree 3";
   EXPECT_NE(degree_two.find("gaussian_curvature"), nullptr);
+}
+
+// ---- CliField: `prominent field` ----
+
+/// the straight step of the field tests: height H (1 - tanh(x / w)) / 2 over a plane, edge along y.
+constexpr double field_step_height = 2, field_step_width = 1.5;
+/// a 41 x 41 jittered grid of unit spacing over [-20, 20]^2, so l ~ 1.
+constexpr int field_grid_cells = 40;
+constexpr double field_grid_half_size = 20;
+
+double field_step(double x) {
+  return field_step_height * 0.5 * (1 - std::tanh(x / field_step_width));
+}
+
+/// the unit tangent across the step at abscissa x (the direction the field must follow there).
+Eigen::Vector3d across_field_step(double x) {
+  const double c = std::cosh(x / field_step_width);
+  return Eigen::Vector3d(1, 0, -field_step_height * 0.5 / (field_step_width * c * c)).normalized();
+}
+
+/// true near the step edge, away from the border, where neither the fit disk nor the base-normal support
+/// leaves the mesh.
+bool is_near_field_step(const prominent::io::Point_3& p) {
+  return std::abs(p.x()) < field_step_width && std::abs(p.y()) < 12;
+}
+
+prominent::io::Mesh make_field_step_mesh() {
+  return prominent::test::build_mesh<prominent::io::Mesh>(prominent::test::make_patch(
+      [](double u, double v) { return Eigen::Vector3d(u, v, field_step(u)); }, -field_grid_half_size,
+      field_grid_half_size, -field_grid_half_size, field_grid_half_size, field_grid_cells, 0.3, 11));
+}
+
+/// the properties `prominent field` writes, in order (README.md).
+const std::vector<std::string> field_properties{"nx",          "ny",          "nz",
+                                                "k1",          "k2",          "t1_x",
+                                                "t1_y",        "t1_z",        "base_nx",
+                                                "base_ny",     "base_nz",     "relief_x",
+                                                "relief_y",    "relief_z",    "relief_residual",
+                                                "alpha",       "beta",        "prominent_x",
+                                                "prominent_y", "prominent_z", "prominent_curvature"};
+
+/// float columns are exact to ~1e-7; quantities recombined from them to this.
+constexpr double float_tolerance = 1e-5;
+/// measured on this mesh: median 1.1 degrees with the defaults, 0.35 in the vector/direct/soft run; the
+/// spec of `prominent field` (issue 3) asks for 5.
+constexpr double step_median_tolerance_degrees = 5;
+
+/// A field output read back: the mesh and one column per property.
+struct Field_output {
+  prominent::io::Mesh mesh;
+  prominent::io::Vertex_table table;
+  prominent::io::Read_report report;
+  const std::vector<float>& column(const std::string& name) const {
+    const auto* found = table.find(name);
+    if (!found) throw std::runtime_error("no column " + name);
+    return found->values;
+  }
+  Eigen::Vector3d vector(const std::string& prefix, std::size_t i) const {
+    return {column(prefix + "x")[i], column(prefix + "y")[i], column(prefix + "z")[i]};
+  }
+};
+
+Field_output read_field_output(const std::string& path) {
+  Field_output output;
+  output.report = prominent::io::read_mesh(path, output.mesh, &output.table);
+  return output;
+}
+
+/// the median over the vertices near the step of the line angle (degrees) between the prominent
+/// direction and the direction across the step.
+double median_step_angle_degrees(const Field_output& output) {
+  std::vector<double> angles;
+  for (const auto v : output.mesh.vertices()) {
+    const auto& p = output.mesh.point(v);
+    if (!is_near_field_step(p)) continue;
+    const Eigen::Vector3d s = output.vector("prominent_", v.idx()).normalized();
+    angles.push_back(std::acos(std::min(1., std::abs(s.dot(across_field_step(p.x()))))) * 180 / M_PI);
+  }
+  if (angles.empty()) return 180;
+  std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+  return angles[angles.size() / 2];
+}
+
+/// checks that `output` has the mesh `input`, exactly the documented properties, and unit tangent
+/// prominent directions whose curvature is the normal curvature from k1, k2, t1.
+void expect_field_output(const Field_output& output, const prominent::io::Mesh& input) {
+  EXPECT_FALSE(output.report.repaired);
+  ASSERT_EQ(output.mesh.number_of_vertices(), input.number_of_vertices());
+  ASSERT_EQ(output.mesh.number_of_faces(), input.number_of_faces());
+  for (const auto v : output.mesh.vertices()) ASSERT_EQ(output.mesh.point(v), input.point(v));
+  for (const auto f : output.mesh.faces()) {
+    std::vector<std::size_t> written, original;
+    for (const auto v : vertices_around_face(output.mesh.halfedge(f), output.mesh))
+      written.push_back(v.idx());
+    for (const auto v : vertices_around_face(input.halfedge(f), input)) original.push_back(v.idx());
+    std::rotate(written.begin(), std::min_element(written.begin(), written.end()), written.end());
+    std::rotate(original.begin(), std::min_element(original.begin(), original.end()), original.end());
+    ASSERT_EQ(written, original) << "face " << f.idx();
+  }
+  ASSERT_EQ(output.table.columns.size(), field_properties.size());
+  for (std::size_t c = 0; c < field_properties.size(); ++c)
+    EXPECT_EQ(output.table.columns[c].name, field_properties[c]);
+  EXPECT_TRUE(output.table.colors.empty());
+
+  const auto &k1 = output.column("k1"), &k2 = output.column("k2"), &alpha = output.column("alpha"),
+             &beta = output.column("beta"), &residual = output.column("relief_residual"),
+             &curvature = output.column("prominent_curvature");
+  for (const auto v : output.mesh.vertices()) {
+    const std::size_t i = v.idx();
+    const Eigen::Vector3d n = output.vector("n", i), t1 = output.vector("t1_", i),
+                          s = output.vector("prominent_", i);
+    EXPECT_NEAR(s.norm(), 1., float_tolerance) << "vertex " << i;
+    EXPECT_NEAR(s.dot(n), 0., float_tolerance) << "vertex " << i;
+    EXPECT_NEAR(n.norm(), 1., float_tolerance);
+    EXPECT_NEAR(output.vector("base_n", i).norm(), 1., float_tolerance);
+    EXPECT_NEAR(output.vector("relief_", i).norm(), 1., float_tolerance);
+    EXPECT_GE(std::abs(k1[i]), std::abs(k2[i]));
+    EXPECT_TRUE(beta[i] == 0 || beta[i] == 1) << beta[i];
+    EXPECT_GE(alpha[i], 0);
+    EXPECT_LE(alpha[i], 1);
+    EXPECT_GE(residual[i], 0);
+    EXPECT_LE(residual[i], 1);
+    const double c1 = s.dot(t1), c2 = s.dot(n.cross(t1));
+    EXPECT_NEAR(curvature[i], k1[i] * c1 * c1 + k2[i] * c2 * c2, float_tolerance * (1 + std::abs(k1[i])));
+  }
+}
+
+TEST(CliField, WritesEveryPropertyAndIsPerpendicularToAStep) {
+  Temporary_directory directory;
+  const std::string input = directory.file("step.ply");
+  const prominent::io::Mesh step = make_field_step_mesh();
+  prominent::io::write_mesh(input, step);
+  const std::string original = read_file(input);
+  const std::string output = directory.file("field.ply");
+
+  const Cli_run run = directory.run("field " + quote(input) + " -o " + quote(output) + " --threads 2");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // the defaults are relative lengths, printed resolved with their multiple of l
+  EXPECT_TRUE(std::regex_search(run.err, std::regex("base scale sigma_b = [0-9.e+-]+ \\([0-9.]+ l\\)\n")))
+      << run.err;
+  EXPECT_TRUE(std::regex_search(run.err, std::regex("fit radius R = [0-9.e+-]+ \\([0-9.]+ l\\)\n")))
+      << run.err;
+  for (const std::string expected : {"c_kappa / l = ", "relative residual below", "step strength above",
+                                     "line field", "hard constraints", "Eq. 2 (alpha)", "Eq. 4 (beta)",
+                                     "field solve: converged", "timings: read", "relief directions", "wrote"})
+    EXPECT_NE(run.err.find(expected), std::string::npos) << expected << " in\n" << run.err;
+  EXPECT_EQ(run.err.find('\r'), std::string::npos) << "no progress indicator when stderr is not a terminal";
+  EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
+  EXPECT_EQ(read_file(input), original);
+
+  const Field_output field = read_field_output(output);
+  expect_field_output(field, step);
+  EXPECT_LT(median_step_angle_degrees(field), step_median_tolerance_degrees);
+  // the step is a feature: most vertices on it are constrained
+  std::size_t on_step = 0, constrained = 0;
+  for (const auto v : field.mesh.vertices())
+    if (is_near_field_step(field.mesh.point(v))) ++on_step, constrained += field.column("beta")[v.idx()] == 1;
+  EXPECT_GT(constrained, on_step / 2);
+}
+
+TEST(CliField, VectorRepresentationDirectSolverAndAbsoluteLengthsWork) {
+  Temporary_directory directory;
+  const std::string input = directory.file("step.off");
+  const prominent::io::Mesh step = make_field_step_mesh();
+  prominent::io::write_mesh(input, step);
+  const std::string output = directory.file("field.ply");
+
+  const Cli_run run =
+      directory.run("field " + quote(input) + " -o " + quote(output) +
+                    " --representation vector --solver direct --base-scale 5 --fit-radius 2.5l" +
+                    " --rings 2 --degree 4 --constraint-weight 0.1 --threads 1");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const std::string expected : {"vector field", "solver direct", "soft constraints, weight 0.1",
+                                     "jets: degree 4, 2 rings", "field solve: converged"})
+    EXPECT_NE(run.err.find(expected), std::string::npos) << expected << " in\n" << run.err;
+  EXPECT_EQ(run.err.find("(5 l)"), std::string::npos) << "an absolute base scale: " << run.err;
+  const Field_output field = read_field_output(output);
+  expect_field_output(field, step);
+  EXPECT_LT(median_step_angle_degrees(field), step_median_tolerance_degrees);
+
+  const Cli_run literal = directory.run("field " + quote(input) + " -o " + quote(output) +
+                                        " --literal-edge-threshold 2 --curvature-threshold 3 --quiet");
+  ASSERT_EQ(literal.exit_code, 0) << literal.err;
+  EXPECT_TRUE(literal.err.empty()) << literal.err;
+  expect_field_output(read_field_output(output), step);
+}
+
+TEST(CliField, BadOptionValuesExitTwoWithoutOutput) {
+  Temporary_directory directory;
+  const std::string input = directory.file("octahedron.off");
+  write_file(input, read_file(data_dir + "/octahedron.off"));
+  const std::string original = read_file(input);
+  const std::string ply_input = directory.file("octahedron.ply");
+  write_file(ply_input, read_file(data_dir + "/octahedron_binary_le.ply"));
+  const std::string field = "field " + quote(input) + " -o " + quote(directory.file("out.ply"));
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"field " + quote(input), "--output is required"},
+      {field + " --rings 0", "--rings"},
+      {field + " --degree 5", "--degree"},
+      {field + " --base-scale abc", "invalid length 'abc'"},
+      {field + " --base-scale -1l", "--base-scale"},
+      {field + " --fit-radius 0", "--fit-radius"},
+      {field + " --strength-threshold 1x", "--strength-threshold"},
+      {field + " --curvature-threshold -1", "--curvature-threshold"},
+      {field + " --curvature-threshold nan", "--curvature-threshold"},
+      {field + " --residual-threshold 1.5", "--residual-threshold"},
+      {field + " --literal-edge-threshold -2", "--literal-edge-threshold"},
+      {field + " --constraint-weight inf", "--constraint-weight"},
+      {field + " --representation curve", "--representation"},
+      {field + " --solver lu", "--solver"},
+      {field + " --threads -1", "--threads"},
+      {"field " + quote(input) + " -o " + quote(directory.file("out.off")), "output must be a .ply file"},
+      {"field " + quote(ply_input) + " -o " + quote(ply_input), "refusing to overwrite the input"},
+  };
+  for (const auto& [arguments, expected] : cases) {
+    SCOPED_TRACE(arguments);
+    const Cli_run run = directory.run(arguments);
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(directory.file("out.ply")));
+    EXPECT_FALSE(fs::exists(directory.file("out.off")));
+    EXPECT_EQ(read_file(input), original);
+  }
+}
+
+TEST(CliField, MalformedInputExitsOneWithoutOutput) {
+  Temporary_directory directory;
+  const std::string input = directory.file("nofaces.off"), output = directory.file("out.ply");
+  write_file(input, "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+  const Cli_run run = directory.run("field " + quote(input) + " -o " + quote(output));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err.rfind("prominent: error: " + input + ": ", 0), 0u) << run.err;
+  EXPECT_NE(run.err.find("no faces"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(output));
+}
+
+TEST(CliField, HelpListsTheOptions) {
+  Temporary_directory directory;
+  const Cli_run run = directory.run("field --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("Usage:"), std::string::npos) << run.out;
+  for (const std::string option :
+       {"--output", "--rings", "--degree", "--base-scale", "--fit-radius", "--curvature-threshold",
+        "--residual-threshold", "--strength-threshold", "--literal-edge-threshold", "--constraint-weight",
+        "--representation", "--solver", "--threads", "--quiet"})
+    EXPECT_NE(run.out.find(option), std::string::npos) << option;
+  EXPECT_TRUE(std::regex_search(run.out, std::regex("--base-scale TEXT:LENGTH=[0-9.]+l")))
+      << "the default base scale, relative: " << run.out;
+  const Cli_run top = directory.run("--help");
+  EXPECT_NE(top.out.find("field"), std::string::npos) << top.out;
 }
 
 }  // namespace

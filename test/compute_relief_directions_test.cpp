@@ -502,7 +502,9 @@ TEST(ReliefDirections, CountFailuresAndFallbacksOnStrips) {
   // quadratic is, the cubic is not; 5 rows: the cubic is (but the rows near the sides need a wider ball)
   for (int rows : {2, 3, 5}) {
     const auto mesh = to_mesh<CGAL::Surface_mesh<Epick::Point_3>>(make_strip(rows));
-    const Reliefs reliefs = relief_directions(mesh);
+    // a 2.5 l disk: smaller than the default, so that the side rows must widen it
+    const Reliefs reliefs = relief_directions(
+        mesh, 0, [](const auto& np) { return np.fit_radius(prominent::edge_lengths(2.5)); });
     const auto& result = reliefs.result;
     const std::size_t n = std::size_t(30 * rows);
     EXPECT_EQ(result.number_of_vertices, n);

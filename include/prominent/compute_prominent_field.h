@@ -113,9 +113,12 @@ class Prominent_field_chain {
       put(feature_map, v, Vector_3(feature.direction.x(), feature.direction.y(), feature.direction.z()));
     }
 
-    result.field =
-        compute_smooth_field(tmesh_, feature_map, beta_map, prominent_map,
-                             with_parameter<CGAL::internal_np::vertex_normal_map_t>(np, normal_map));
+    const double constraint_weight =
+        choose_parameter(get_parameter(np, internal_np::constraint_weight), default_constraint_weight);
+    result.field = compute_smooth_field(
+        tmesh_, feature_map, beta_map, prominent_map,
+        with_parameter<internal_np::constraint_weight_t>(
+            with_parameter<CGAL::internal_np::vertex_normal_map_t>(np, normal_map), constraint_weight));
     result.is_solved = result.field.is_solved;
 
     if constexpr (has_parameter<NamedParameters, internal_np::prominent_curvature_map_t>()) {

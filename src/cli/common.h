@@ -40,6 +40,8 @@ struct Command {
 Command add_info_command(CLI::App& app);
 /// registers `prominent curvature`.
 Command add_curvature_command(CLI::App& app);
+/// registers `prominent field`.
+Command add_field_command(CLI::App& app);
 
 /// Options every mesh-processing subcommand takes.
 struct Common_options {

@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
   CLI::App app{"prominent: prominent field, relief enhancement and colouring of 3D scans of reliefs"};
   app.require_subcommand(1, 1);
   app.set_version_flag("--version", "prominent 0.1.0");
-  const std::vector<Command> commands{add_info_command(app), add_curvature_command(app)};
+  const std::vector<Command> commands{add_info_command(app), add_curvature_command(app),
+                                      add_field_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
