@@ -18,7 +18,9 @@ using Mesh = CGAL::Surface_mesh<Epick::Point_3>;
 using Vertex = Mesh::Vertex_index;
 using Eigen::Vector3d;
 
-Vector3d to_eigen(const Vector_3& v) { return {v.x(), v.y(), v.z()}; }
+Vector3d to_eigen(const Vector_3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 double line_angle_degrees(const Vector3d& a, const Vector3d& b) {
   return std::acos(std::min(1., std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
 }
@@ -45,7 +47,8 @@ Field_run run_field(const Mesh& mesh, const NamedParameters& np = CGAL::paramete
   auto dq = get(CGAL::dynamic_vertex_property_t<prominent::Differential_quantities<Epick>>(), mesh);
   Field_run run;
   run.result = prominent::compute_prominent_field(
-      mesh, field, prominent::internal::with_parameter<prominent::internal_np::differential_quantities_map_t>(np, dq));
+      mesh, field,
+      prominent::internal::with_parameter<prominent::internal_np::differential_quantities_map_t>(np, dq));
   for (Vertex v : mesh.vertices()) {
     run.field.push_back(to_eigen(get(field, v)));
     run.normals.push_back(to_eigen(get(dq, v).normal));
@@ -108,10 +111,12 @@ TEST_P(ProminentFieldOnReliefs, IsPerpendicularToFeaturesUnitAndTangent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, ProminentFieldOnReliefs,
-                         ::testing::Values("plane_rosette_letters", "cylinder_rings_strokes", "sphere_meander_rings"));
+                         ::testing::Values("plane_rosette_letters", "cylinder_rings_strokes",
+                                           "sphere_meander_rings"));
 
 TEST(ProminentField, IsSmoothAwayFromFeatures) {
-  const auto relief = prominent::synthetic::generate_preset_relief("plane_rosette_letters", 20000, 0.15, false, 3);
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("plane_rosette_letters", 20000, 0.15, false, 3);
   const Mesh mesh = relief_mesh(relief, relief.input_positions);
   const Field_run run = run_field(mesh);
   // mean angle between neighbouring directions, where neither is constrained: well below the raw
@@ -142,10 +147,12 @@ TEST(ProminentField, IsSmoothAwayFromFeatures) {
 }
 
 TEST(ProminentField, IsInvariantUnderRotationTranslationAndScaling) {
-  const auto relief = prominent::synthetic::generate_preset_relief("plane_rosette_letters", 8000, 0.15, false, 5);
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("plane_rosette_letters", 8000, 0.15, false, 5);
   const Mesh mesh = relief_mesh(relief, relief.input_positions);
   const Field_run reference = run_field(mesh);
-  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(1.1, Vector3d(0.3, -1, 2).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d rotation =
+      Eigen::AngleAxisd(1.1, Vector3d(0.3, -1, 2).normalized()).toRotationMatrix();
   struct Transform {
     double scale;
     bool rotate;
@@ -157,14 +164,16 @@ TEST(ProminentField, IsInvariantUnderRotationTranslationAndScaling) {
     const Field_run run = run_field(relief_mesh(relief, moved));
     std::vector<double> errors;
     for (std::size_t i = 0; i < moved.size(); ++i)
-      errors.push_back(line_angle_degrees(run.field[i], t.rotate ? Vector3d(rotation * reference.field[i]) : reference.field[i]));
+      errors.push_back(line_angle_degrees(
+          run.field[i], t.rotate ? Vector3d(rotation * reference.field[i]) : reference.field[i]));
     EXPECT_LT(median(errors), 1e-3) << "scale " << t.scale;
     EXPECT_LT(*std::max_element(errors.begin(), errors.end()), 1.) << "scale " << t.scale;
   }
 }
 
 TEST(ProminentField, HandlesSeveralComponentsOneWithoutFeatures) {
-  const auto relief = prominent::synthetic::generate_preset_relief("plane_rosette_letters", 8000, 0.1, false, 2);
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("plane_rosette_letters", 8000, 0.1, false, 2);
   Mesh mesh = relief_mesh(relief, relief.input_positions);
   // a flat square far away: no feature at all
   std::vector<Vertex> grid;
@@ -173,8 +182,8 @@ TEST(ProminentField, HandlesSeveralComponentsOneWithoutFeatures) {
     for (int i = 0; i <= n; ++i) grid.push_back(mesh.add_vertex(Epick::Point_3(10 + 0.05 * i, 0.05 * j, 0)));
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const Vertex a = grid[j * (n + 1) + i], b = grid[j * (n + 1) + i + 1], c = grid[(j + 1) * (n + 1) + i + 1],
-                   d = grid[(j + 1) * (n + 1) + i];
+      const Vertex a = grid[j * (n + 1) + i], b = grid[j * (n + 1) + i + 1],
+                   c = grid[(j + 1) * (n + 1) + i + 1], d = grid[(j + 1) * (n + 1) + i];
       mesh.add_face(a, b, c);
       mesh.add_face(a, c, d);
     }
@@ -185,7 +194,8 @@ TEST(ProminentField, HandlesSeveralComponentsOneWithoutFeatures) {
 }
 
 TEST(ProminentField, SurvivesDegenerateTriangles) {
-  const auto relief = prominent::synthetic::generate_preset_relief("cylinder_rings_strokes", 8000, 0.1, false, 2);
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("cylinder_rings_strokes", 8000, 0.1, false, 2);
   std::vector<Vector3d> positions = relief.input_positions;
   // collapse a few triangles onto a line: a vertex moved onto the midpoint of the opposite edge
   for (std::size_t f = 100; f < relief.triangles.size(); f += 997) {

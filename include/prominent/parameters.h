@@ -254,7 +254,8 @@ inline constexpr internal::Parameter_name<internal_np::constraint_weight_t> cons
 inline constexpr internal::Parameter_name<internal_np::solver_tolerance_t> solver_tolerance{};
 // -- end of field block: the smooth field
 // -- field block: the whole chain
-inline constexpr internal::Parameter_name<internal_np::differential_quantities_map_t> differential_quantities_map{};
+inline constexpr internal::Parameter_name<internal_np::differential_quantities_map_t>
+    differential_quantities_map{};
 inline constexpr internal::Parameter_name<internal_np::relief_direction_map_t> relief_direction_map{};
 inline constexpr internal::Parameter_name<internal_np::alpha_map_t> alpha_map{};
 inline constexpr internal::Parameter_name<internal_np::beta_map_t> beta_map{};

@@ -26,10 +26,10 @@ enum class Alpha_branch { low_curvature, low_ratio, high_ratio, blend };
 enum class Beta_branch { none, ridge, step, ridge_and_step };
 
 struct Feature_rule {
-  double curvature_threshold = 0;  ///< c_kappa / l, mesh units^-1
-  double residual_threshold = 0;   ///< relative residual below which the step test passes
-  double strength_threshold = 0;   ///< minimal step strength (mesh units)
-  bool literal_residual = false;   ///< paper's literal test: absolute residual < theta / l
+  double curvature_threshold = 0;         ///< c_kappa / l, mesh units^-1
+  double residual_threshold = 0;          ///< relative residual below which the step test passes
+  double strength_threshold = 0;          ///< minimal step strength (mesh units)
+  bool literal_residual = false;          ///< paper's literal test: absolute residual < theta / l
   double literal_residual_threshold = 0;  ///< theta / l
 };
 
@@ -43,8 +43,9 @@ struct Feature_direction {
 /// applies Eq. 2-4 to one vertex: principal curvatures k1, k2 (|k1| >= |k2|) with direction t1, relief
 /// direction g (zero when the step fit failed), its residual (relative or absolute, per `rule`) and
 /// strength.
-inline Feature_direction apply_feature_rule(const Feature_rule& rule, double k1, double k2, const Eigen::Vector3d& t1,
-                                            const Eigen::Vector3d& g, double residual, double strength) {
+inline Feature_direction apply_feature_rule(const Feature_rule& rule, double k1, double k2,
+                                            const Eigen::Vector3d& t1, const Eigen::Vector3d& g,
+                                            double residual, double strength) {
   Feature_direction out;
   const double magnitude = std::max(std::abs(k1), std::abs(k2));
   const double ratio = std::abs(k1) / std::max(std::abs(k2), minimal_curvature_ratio_denominator * magnitude);
@@ -63,7 +64,8 @@ inline Feature_direction apply_feature_rule(const Feature_rule& rule, double k1,
 
   const bool ridge = ratio > relief_ratio_bound && magnitude > rule.curvature_threshold;
   const bool step = has_relief_direction && strength > rule.strength_threshold &&
-                    (rule.literal_residual ? residual < rule.literal_residual_threshold : residual < rule.residual_threshold);
+                    (rule.literal_residual ? residual < rule.literal_residual_threshold
+                                           : residual < rule.residual_threshold);
   out.beta = ridge || step ? 1 : 0;
   out.beta_branch = ridge && step ? Beta_branch::ridge_and_step
                     : ridge       ? Beta_branch::ridge
