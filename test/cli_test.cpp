@@ -435,7 +435,7 @@ TEST(CliField, WritesEveryPropertyAndIsPerpendicularToAStep) {
   EXPECT_TRUE(std::regex_search(run.err, std::regex("fit radius R = [0-9.e+-]+ \\([0-9.]+ l\\)\n")))
       << run.err;
   for (const std::string expected : {"c_kappa / l = ", "relative residual below", "step strength above",
-                                     "line field", "hard constraints", "Eq. 2 (alpha)", "Eq. 4 (beta)",
+                                     "line field", "soft constraints, weight 0.1", "Eq. 2 (alpha)", "Eq. 4 (beta)",
                                      "field solve: converged", "timings: read", "relief directions", "wrote"})
     EXPECT_NE(run.err.find(expected), std::string::npos) << expected << " in\n" << run.err;
   EXPECT_EQ(run.err.find('\r'), std::string::npos) << "no progress indicator when stderr is not a terminal";

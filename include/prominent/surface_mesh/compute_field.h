@@ -28,8 +28,8 @@ struct Field_settings {
   double residual_threshold = internal::default_residual_threshold;    ///< of the relative eps_r
   Length strength_threshold = edge_lengths(internal::default_strength_threshold_factor);
   double literal_edge_threshold = 0;  ///< the paper's theta on the absolute residual; 0: off
-  /// 0: hard (Dirichlet) constraints, > 0 soft; the default is compute_smooth_field's
-  double constraint_weight = internal::Smooth_field_settings{}.constraint_weight;
+  /// 0: hard (Dirichlet) constraints, > 0 soft; the default is compute_prominent_field's
+  double constraint_weight = internal::default_constraint_weight;
   Field_representation representation = internal::Smooth_field_settings{}.representation;
   Field_solver solver = internal::Smooth_field_settings{}.solver;
   int threads = 0;                       ///< 0: TBB's choice
