@@ -203,6 +203,12 @@ TEST(Cli, InfoJsonHasTheCounts) {
   ASSERT_EQ(text.exit_code, 0);
   EXPECT_NE(text.out.find("faces of > 3 vertices"), std::string::npos);
   EXPECT_NE(text.out.find("problems: none"), std::string::npos) << text.out;
+
+  // --quiet and --threads are accepted by every subcommand; info's report still goes to stdout
+  const Cli_run quiet = directory.run("info --quiet --threads 1 " + quote(data_dir + "/cube_quads.off"));
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.out, text.out);
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;
 }
 
 TEST(Cli, RefusesToOverwriteTheInput) {
@@ -434,9 +440,10 @@ TEST(CliField, WritesEveryPropertyAndIsPerpendicularToAStep) {
       << run.err;
   EXPECT_TRUE(std::regex_search(run.err, std::regex("fit radius R = [0-9.e+-]+ \\([0-9.]+ l\\)\n")))
       << run.err;
-  for (const std::string expected : {"c_kappa / l = ", "relative residual below", "step strength above",
-                                     "line field", "soft constraints, weight 0.1", "Eq. 2 (alpha)", "Eq. 4 (beta)",
-                                     "field solve: converged", "timings: read", "relief directions", "wrote"})
+  for (const std::string expected :
+       {"c_kappa / l = ", "relative residual below", "step strength above", "line field",
+        "soft constraints, weight 0.1", "Eq. 2 (alpha)", "Eq. 4 (beta)", "field solve: converged",
+        "timings: read", "relief directions", "wrote"})
     EXPECT_NE(run.err.find(expected), std::string::npos) << expected << " in\n" << run.err;
   EXPECT_EQ(run.err.find('\r'), std::string::npos) << "no progress indicator when stderr is not a terminal";
   EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;

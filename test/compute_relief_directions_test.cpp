@@ -407,7 +407,9 @@ TYPED_TEST(ReliefDirections, IsTangentToGivenSurfaceNormals) {
 
 TYPED_TEST(ReliefDirections, MarkStepsByResidualAndStrength) {
   const TypeParam mesh = to_mesh<TypeParam>(make_height_field(41, 0.3, 23, step));
-  const Reliefs reliefs = relief_directions(mesh);
+  // sigma_b 6 l: the flat region |x| > 16 must lie beyond the base normals' 2 sigma_b support
+  const Reliefs reliefs =
+      relief_directions(mesh, 0, [](const auto& np) { return np.base_scale(prominent::edge_lengths(6)); });
   std::vector<double> step_residuals, step_strengths, flat_strengths, upper_curvatures, lower_curvatures;
   for (std::size_t i = 0; i < reliefs.points.size(); ++i) {
     const Eigen::Vector3d& p = reliefs.points[i];

@@ -2,7 +2,7 @@
 #ifndef PROMINENT_COMPUTE_BASE_NORMALS_H
 #define PROMINENT_COMPUTE_BASE_NORMALS_H
 
-#include <prominent/internal/flat_mesh.h>
+#include <prominent/internal/mesh_arrays.h>
 #include <prominent/internal/mesh_scale.h>
 #include <prominent/internal/parallel.h>
 #include <prominent/length.h>
@@ -47,8 +47,9 @@ namespace internal {
 
 /// default sigma_b in units of l. It must exceed the width of the relief's features (a few edges on a
 /// scanned relief) so that a feature does not tilt its own base, and stay below the base's radius of
-/// curvature; 6 l is a starting point until the synthetic benchmark sets it (METHOD.md §2).
-constexpr double default_base_scale_factor = 6;
+/// curvature (METHOD.md §2). 8 l: the field benchmark's sweep (benchmark/RESULTS-field.md) improves from
+/// 6 l to 8 l on every family at noise 0.3 l and flattens beyond (10-16 l gain < 0.3 degrees in median).
+constexpr double default_base_scale_factor = 8;
 /// the Gaussian is cut where the centroid is farther than this many sigma_b (METHOD.md §2).
 constexpr double base_support_in_sigmas = 2;
 /// the weighted normal sum is degenerate when its length is below this fraction of the summed weighted
@@ -596,9 +597,9 @@ Base_normals_result compute_base_normals(const TriangleMesh& tmesh, VertexVector
       choose_parameter(get_parameter(np, internal_np::progress_callback), std::function<void(double)>());
 
   Base_normals_result result;
-  result.median_edge_length = internal::median_edge_length(tmesh, vpm);
-  const auto flat =
-      internal::make_flat_mesh(tmesh, vpm, get(CGAL::dynamic_vertex_property_t<internal::Index>(), tmesh));
+  const auto arrays = internal::mesh_arrays(tmesh, vpm, np);
+  const internal::Flat_mesh<TriangleMesh>& flat = arrays->flat;
+  result.median_edge_length = arrays->median_edge_length;
   CGAL_precondition(scale.resolve(result.median_edge_length) > 0);
   const internal::Base_normal_estimator<internal::Flat_mesh<TriangleMesh>> estimator(
       flat, scale.resolve(result.median_edge_length));

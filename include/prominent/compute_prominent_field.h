@@ -7,6 +7,7 @@
 #include <prominent/compute_smooth_field.h>
 #include <prominent/estimate_differential_quantities.h>
 #include <prominent/internal/feature_direction_rule.h>
+#include <prominent/internal/mesh_arrays.h>
 #include <prominent/internal/named_parameter_tools.h>
 #include <prominent/parameters.h>
 
@@ -58,15 +59,19 @@ class Prominent_field_chain {
     using parameters::get_parameter;
     Prominent_field_result result;
     result.number_of_vertices = num_vertices(tmesh_);
+    // one flat copy of the mesh for every stage
+    const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                      get_const_property_map(CGAL::vertex_point, tmesh_));
+    const auto shared_np = with_parameter<internal_np::mesh_arrays_t>(np, make_mesh_arrays(tmesh_, vpm));
 
     auto dq_map =
         output_vertex_map<Differential_quantities<GeomTraits>, internal_np::differential_quantities_map_t>(
             np, tmesh_);
-    result.differential_quantities = estimate_differential_quantities(tmesh_, dq_map, np);
+    result.differential_quantities = estimate_differential_quantities(tmesh_, dq_map, shared_np);
     result.median_edge_length = result.differential_quantities.median_edge_length;
     const Normal_of_differential_quantities_map<decltype(dq_map)> normal_map{dq_map};
     auto base_map = output_vertex_map<Vector_3, internal_np::base_normal_map_t>(np, tmesh_);
-    result.base_normals = compute_base_normals(tmesh_, base_map, np);
+    result.base_normals = compute_base_normals(tmesh_, base_map, shared_np);
 
     auto relief_map = output_vertex_map<Vector_3, internal_np::relief_direction_map_t>(np, tmesh_);
     auto residual_map = output_vertex_map<FT, internal_np::relief_residual_map_t>(np, tmesh_);
@@ -76,7 +81,7 @@ class Prominent_field_chain {
         with_parameter<internal_np::relief_strength_map_t>(
             with_parameter<internal_np::relief_residual_map_t>(
                 with_parameter<CGAL::internal_np::vertex_normal_map_t>(
-                    with_parameter<internal_np::base_normal_map_t>(np, base_map), normal_map),
+                    with_parameter<internal_np::base_normal_map_t>(shared_np, base_map), normal_map),
                 residual_map),
             strength_map));
 
@@ -118,7 +123,8 @@ class Prominent_field_chain {
     result.field = compute_smooth_field(
         tmesh_, feature_map, beta_map, prominent_map,
         with_parameter<internal_np::constraint_weight_t>(
-            with_parameter<CGAL::internal_np::vertex_normal_map_t>(np, normal_map), constraint_weight));
+            with_parameter<CGAL::internal_np::vertex_normal_map_t>(shared_np, normal_map),
+            constraint_weight));
     result.is_solved = result.field.is_solved;
 
     if constexpr (has_parameter<NamedParameters, internal_np::prominent_curvature_map_t>()) {

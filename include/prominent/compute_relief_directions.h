@@ -3,8 +3,8 @@
 #define PROMINENT_COMPUTE_RELIEF_DIRECTIONS_H
 
 #include <prominent/compute_base_normals.h>
-#include <prominent/internal/flat_mesh.h>
 #include <prominent/internal/height_image_fit.h>
+#include <prominent/internal/mesh_arrays.h>
 #include <prominent/internal/mesh_scale.h>
 #include <prominent/internal/parallel.h>
 #include <prominent/internal/step_edge_fit.h>
@@ -198,11 +198,11 @@ template <typename TriangleMesh, typename GeomTraits, typename NamedParameters>
 class Relief_directions_run {
  public:
   template <typename VertexPointMap>
-  Relief_directions_run(const TriangleMesh& tmesh, VertexPointMap vpm, const NamedParameters& np) : np_(np) {
+  Relief_directions_run(const TriangleMesh& tmesh, VertexPointMap vpm, const NamedParameters& np)
+      : np_(np), arrays_(mesh_arrays(tmesh, vpm, np)), flat_(arrays_->flat) {
     using parameters::choose_parameter;
     using parameters::get_parameter;
-    result_.median_edge_length = median_edge_length(tmesh, vpm);
-    flat_ = make_flat_mesh(tmesh, vpm, get(CGAL::dynamic_vertex_property_t<Index>(), tmesh));
+    result_.median_edge_length = arrays_->median_edge_length;
     const Length radius = choose_parameter(get_parameter(np, internal_np::fit_radius), default_fit_radius());
     result_.fit_radius = radius.resolve(result_.median_edge_length);
     CGAL_precondition(result_.fit_radius > 0);
@@ -267,7 +267,8 @@ class Relief_directions_run {
   }
 
   const NamedParameters& np_;
-  Flat_mesh<TriangleMesh> flat_;
+  std::shared_ptr<const Mesh_arrays<TriangleMesh>> arrays_;
+  const Flat_mesh<TriangleMesh>& flat_;
   Relief_directions_result result_;
   int threads_ = 0;
   std::function<void(double)> progress_;

@@ -2,7 +2,7 @@
 #ifndef PROMINENT_COMPUTE_SMOOTH_FIELD_H
 #define PROMINENT_COMPUTE_SMOOTH_FIELD_H
 
-#include <prominent/internal/flat_mesh.h>
+#include <prominent/internal/mesh_arrays.h>
 #include <prominent/internal/smooth_field_solver.h>
 #include <prominent/parameters.h>
 
@@ -43,13 +43,13 @@ Smooth_field_result compute_smooth_field(const TriangleMesh& tmesh, DirectionMap
   settings.maximal_iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
                                                  settings.maximal_iterations);
 
-  const auto flat =
-      internal::make_flat_mesh(tmesh, vpm, get(CGAL::dynamic_vertex_property_t<internal::Index>(), tmesh));
+  const auto arrays = internal::mesh_arrays(tmesh, vpm, np);
+  const internal::Flat_mesh<TriangleMesh>& flat = arrays->flat;
   const internal::Field_input input = internal::make_field_input(
       flat, direction_map, beta_map, get_parameter(np, CGAL::internal_np::vertex_normal_map));
   std::vector<Eigen::Vector3d> field;
   const Smooth_field_result result =
-      internal::Smooth_field_solver<decltype(flat)>(flat, input, settings).run(field);
+      internal::Smooth_field_solver<internal::Flat_mesh<TriangleMesh>>(flat, input, settings).run(field);
   for (std::size_t i = 0; i < flat.size(); ++i)
     put(field_map, flat.vertices[i], Vector_3(field[i].x(), field[i].y(), field[i].z()));
   return result;

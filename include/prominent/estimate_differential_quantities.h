@@ -47,8 +47,8 @@ Differential_quantities_result estimate_differential_quantities(
       choose_parameter(get_parameter(np, internal_np::progress_callback), std::function<void(double)>());
 
   using Svd_traits = std::decay_t<decltype(svd)>;
-  internal::Differential_quantities_estimator<TriangleMesh, Geom_traits, Svd_traits> estimator(tmesh, vpm,
-                                                                                               settings);
+  internal::Differential_quantities_estimator<TriangleMesh, Geom_traits, Svd_traits> estimator(
+      internal::mesh_arrays(tmesh, vpm, np), settings);
   return estimator.run(dq_map);
 }
 

@@ -34,11 +34,15 @@ enum number_of_threads_t { number_of_threads };
 /// a callable `void(double fraction_done)` invoked from the calling thread between blocks of work.
 enum progress_callback_t { progress_callback };
 
+/// internal, not a user parameter: `std::shared_ptr<const internal::Mesh_arrays<TriangleMesh>>`, the flat
+/// copy of the mesh made once by an algorithm that calls several others (internal/mesh_arrays.h).
+enum mesh_arrays_t { mesh_arrays };
+
 // ---- prominent field (compute_prominent_field.h and its parts) ----
 // (tags of the field issue are added here)
 // -- field block: base normals and relief directions (compute_base_normals.h, compute_relief_directions.h)
 /// the Gaussian scale sigma_b of the base normals (METHOD.md §2), a `Length`; faces are gathered by
-/// connectivity within 2 sigma_b; default `edge_lengths(6)`.
+/// connectivity within 2 sigma_b; default `edge_lengths(8)`.
 enum base_scale_t { base_scale };
 /// input: a readable vertex property map of base normals (`Vector_3`, oriented like the surface normals);
 /// computed with `compute_base_normals` when absent.

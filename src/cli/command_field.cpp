@@ -268,7 +268,7 @@ Command add_field_command(CLI::App& app) {
   command
       ->add_option("--base-scale", options->base_scale,
                    "Gaussian scale sigma_b of the base normals: a length, or a multiple of the median edge "
-                   "length (6l)")
+                   "length (e.g. 8l)")
       ->check(length_validator())
       ->default_str(length_text(settings.base_scale));
   command

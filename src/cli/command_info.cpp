@@ -16,6 +16,7 @@ namespace {
 struct Info_options {
   std::string input;
   bool is_json = false;
+  Common_options common;  ///< --threads is accepted for uniformity; --quiet hides the progress
 };
 
 /// returns `count` as text, or "-" when the count does not apply (`is_counted` false).
@@ -88,11 +89,12 @@ Command add_info_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("info", "print what a mesh file holds and what is wrong with it");
   command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
   command->add_flag("--json", options->is_json, "print the report as JSON");
+  add_common_options(*command, options->common);
   return Command{command, [options] {
                    io::Mesh_report report;
                    {
                      const Progress progress("reading and checking " + options->input,
-                                             Messages(false).shows_progress());
+                                             Messages(options->common.is_quiet).shows_progress());
                      report = io::compute_mesh_report(options->input);
                    }
                    if (options->is_json) {

@@ -3,10 +3,36 @@
 
 #include "common.h"
 
+#include <cstdlib>
 #include <iostream>
+
+#if defined(__linux__) && defined(__GLIBC__)
+#include <unistd.h>
+#endif
+
+namespace {
+
+/// Re-executes the program once with glibc's `hugetlb` malloc tunable set, unless GLIBC_TUNABLES is
+/// already set (an empty GLIBC_TUNABLES turns this off). A million-vertex run first-touches ~1 GB of
+/// arrays; on kernels whose transparent huge pages are in `madvise` mode (Debian's default) glibc asks
+/// for huge pages only with this tunable, which is read at start-up. Measured on the 100k-vertex field
+/// run: 44k page faults become 5k and the run is ~10 % faster (benchmark/RESULTS.md).
+void request_transparent_huge_pages(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__)
+  if (std::getenv("GLIBC_TUNABLES") != nullptr) return;
+  if (::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+  ::execv("/proc/self/exe", argv);
+  ::unsetenv("GLIBC_TUNABLES");  // exec failed: run as we are
+#else
+  (void)argv;
+#endif
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace prominent::cli;
+  request_transparent_huge_pages(argv);
   CLI::App app{"prominent: prominent field, relief enhancement and colouring of 3D scans of reliefs"};
   app.require_subcommand(1, 1);
   app.set_version_flag("--version", "prominent 0.1.0");

@@ -10,7 +10,7 @@
 
 #include <prominent/Normal_equations_svd_traits.h>
 #include <prominent/differential_quantities.h>
-#include <prominent/internal/flat_mesh.h>
+#include <prominent/internal/mesh_arrays.h>
 #include <prominent/internal/mesh_scale.h>
 #include <prominent/internal/parallel.h>
 #include <prominent/internal/tangent_frame.h>
@@ -57,16 +57,13 @@ class Differential_quantities_estimator {
   using Local_point = Local_kernel::Point_3;
 
  public:
-  template <typename VertexPointMap>
-  Differential_quantities_estimator(const TriangleMesh& tmesh, VertexPointMap vpm,
+  Differential_quantities_estimator(std::shared_ptr<const Mesh_arrays<TriangleMesh>> arrays,
                                     const Differential_quantities_settings& settings)
-      : settings_(settings) {
+      : settings_(settings), arrays_(std::move(arrays)), flat_(arrays_->flat) {
     CGAL_precondition(settings.degree >= 2 && settings.degree <= 4);
     CGAL_precondition(settings.rings >= 1 || settings.radius.value > 0);
-    auto index_map = get(CGAL::dynamic_vertex_property_t<Index>(), tmesh);
-    flat_ = make_flat_mesh(tmesh, vpm, index_map);
     result_.number_of_vertices = flat_.size();
-    result_.median_edge_length = median_edge_length(tmesh, vpm);
+    result_.median_edge_length = arrays_->median_edge_length;
     result_.jet_degree = settings.degree;
     if (settings.radius.value > 0)
       result_.neighborhood_radius = settings.radius.resolve(result_.median_edge_length);
@@ -176,7 +173,8 @@ class Differential_quantities_estimator {
   }
 
   Differential_quantities_settings settings_;
-  Flat_mesh<TriangleMesh> flat_;
+  std::shared_ptr<const Mesh_arrays<TriangleMesh>> arrays_;
+  const Flat_mesh<TriangleMesh>& flat_;
   Differential_quantities_result result_;
 };
 

@@ -34,7 +34,7 @@ struct Height_image {
 struct Height_image_fit {
   Height_image image;
   int degree = 0;  ///< 3, or 2 when the cubic was not determined (third derivatives zero); 0: failed
-  double reciprocal_condition = 0;  ///< estimate of 1/cond of the normal equations of the accepted fit
+  double reciprocal_condition = 0;  ///< 1/cond of the accepted normal equations: an estimate or a lower bound
   bool is_valid() const { return degree > 0; }
 };
 
@@ -47,17 +47,26 @@ constexpr std::size_t minimal_quadratic_fit_points = 8;
 /// coordinates of order 1, their solution would lose more than ~6 of double's 16 digits.
 constexpr double minimal_reciprocal_condition = 1e-10;
 
-/// returns an estimate of the reciprocal condition number of the factorised normal equations, 0 when
-/// they are singular. Eigen's `rcond()` alone is not enough: its solve skips zero pivots (a pseudo-inverse),
-/// so an exactly rank-deficient system can look well conditioned; the pivot ratio catches that.
+/// returns an estimate of the reciprocal condition number (1-norm) of the factorised normal equations,
+/// 0 when they are singular. Eigen's `rcond()` alone is not enough: its solve skips zero pivots (a
+/// pseudo-inverse), so an exactly rank-deficient system can look well conditioned; the pivot ratio catches
+/// that. The estimate costs several triangular solves, and most fits do not need it: Eigen's LDLT pivots
+/// on the largest remaining diagonal, so for a positive definite matrix |L_ij| <= 1, hence
+/// |L^-1|_1 <= 2^(N-1) and |A|_1 <= N max d; then 1/cond_1(A) >= (min d / max d) / (N 4^(N-1)). When that
+/// guaranteed bound already reaches `good_enough` (about 99 % of the neighbourhoods of the relief fits)
+/// it is returned instead of the estimate.
 template <typename Ldlt>
-double reciprocal_condition(const Ldlt& ldlt) {
+double reciprocal_condition(const Ldlt& ldlt, double good_enough) {
   if (ldlt.info() != Eigen::Success) return 0.;
   const auto pivots = ldlt.vectorD();
   const double largest = pivots.cwiseAbs().maxCoeff();
   if (!(largest > 0) || !(pivots.minCoeff() > 0))
     return 0.;  // a PSD matrix: non-positive pivots mean rank loss
-  return std::min(ldlt.rcond(), pivots.minCoeff() / largest);
+  const double pivot_ratio = pivots.minCoeff() / largest;
+  const double size = double(pivots.size());
+  const double guaranteed = pivot_ratio / (size * std::pow(4., size - 1));
+  if (guaranteed >= good_enough) return guaranteed;
+  return std::min(ldlt.rcond(), pivot_ratio);
 }
 
 /// fits the height image to the `n` points `points[k] = (x, y, h)` by least squares, through normal
@@ -68,21 +77,36 @@ double reciprocal_condition(const Ldlt& ldlt) {
 inline Height_image_fit fit_height_image(const Eigen::Vector3d* points, std::size_t n) {
   using Matrix10 = Eigen::Matrix<double, 10, 10>;
   using Vector10 = Eigen::Matrix<double, 10, 1>;
-  // monomials 1, x, y, x^2, xy, y^2, x^3, x^2 y, x y^2, y^3: the quadratic fit is the leading 6x6 block
-  Matrix10 normal = Matrix10::Zero();
-  Vector10 rhs = Vector10::Zero();
+  // monomials x^i y^j of degree <= 3 in the order 1, x, y, x^2, xy, y^2, x^3, x^2 y, x y^2, y^3 (the
+  // quadratic fit is the leading 6x6 block); the normal matrix entry of two monomials is the moment of
+  // their product, so 28 moments x^i y^j (i + j <= 6) and 10 moments h x^i y^j fill the whole system:
+  // half the work of a rank-one update per point.
+  static constexpr int exponents[10][2] = {{0, 0}, {1, 0}, {0, 1}, {2, 0}, {1, 1},
+                                           {0, 2}, {3, 0}, {2, 1}, {1, 2}, {0, 3}};
+  double moments[7][7] = {};         // moments[i][j] = sum x^i y^j, i + j <= 6
+  double height_moments[4][4] = {};  // sum h x^i y^j, i + j <= 3
   for (std::size_t k = 0; k < n; ++k) {
     const double x = points[k].x(), y = points[k].y(), h = points[k].z();
-    Vector10 m;
-    m << 1, x, y, x * x, x * y, y * y, x * x * x, x * x * y, x * y * y, y * y * y;
-    normal.selfadjointView<Eigen::Lower>().rankUpdate(m);
-    rhs += h * m;
+    double x_power[7], y_power[7];
+    x_power[0] = y_power[0] = 1;
+    for (int e = 1; e < 7; ++e) x_power[e] = x_power[e - 1] * x, y_power[e] = y_power[e - 1] * y;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; i + j < 7; ++j) moments[i][j] += x_power[i] * y_power[j];
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; i + j < 4; ++j) height_moments[i][j] += h * x_power[i] * y_power[j];
+  }
+  Matrix10 normal;
+  Vector10 rhs;
+  for (int a = 0; a < 10; ++a) {
+    rhs[a] = height_moments[exponents[a][0]][exponents[a][1]];
+    for (int b = 0; b < 10; ++b)
+      normal(a, b) = moments[exponents[a][0] + exponents[b][0]][exponents[a][1] + exponents[b][1]];
   }
 
   Height_image_fit fit;
   if (n >= minimal_cubic_fit_points) {
     const Eigen::LDLT<Matrix10, Eigen::Lower> ldlt(normal);
-    const double rcond = reciprocal_condition(ldlt);
+    const double rcond = reciprocal_condition(ldlt, minimal_reciprocal_condition);
     if (rcond >= minimal_reciprocal_condition) {
       const Vector10 s = ldlt.solve(rhs);
       if (s.allFinite()) {
@@ -97,7 +121,7 @@ inline Height_image_fit fit_height_image(const Eigen::Vector3d* points, std::siz
   if (n >= minimal_quadratic_fit_points) {
     using Matrix6 = Eigen::Matrix<double, 6, 6>;
     const Eigen::LDLT<Matrix6, Eigen::Lower> ldlt(Matrix6(normal.topLeftCorner<6, 6>()));
-    const double rcond = reciprocal_condition(ldlt);
+    const double rcond = reciprocal_condition(ldlt, minimal_reciprocal_condition);
     if (rcond >= minimal_reciprocal_condition) {
       const Eigen::Matrix<double, 6, 1> s = ldlt.solve(rhs.head<6>());
       if (s.allFinite()) {

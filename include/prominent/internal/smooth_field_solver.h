@@ -238,9 +238,20 @@ class Smooth_field_solver {
              const std::vector<Complex>& target, const std::vector<char>& is_constrained,
              const std::vector<double>& pull, std::vector<Complex>& z) {
     const bool soft = settings_.constraint_weight > 0;
-    std::vector<Eigen::Triplet<Complex>> triplets;
-    triplets.reserve(unknowns.size() + flat_.neighbors.size());
-    Complex_vector b = Complex_vector::Zero(Eigen::Index(unknowns.size()));
+    // the rows in compressed form straight from the adjacency (no triplets to sort): the diagonal, then
+    // the unknown neighbours joined by a non-zero weight
+    const Eigen::Index size = Eigen::Index(unknowns.size());
+    std::vector<int> row_offsets(unknowns.size() + 1, 0);
+    for (std::size_t row = 0; row < unknowns.size(); ++row) {
+      const Index p = unknowns[row];
+      int count = 1;
+      for (Index k = flat_.neighbor_offsets[p]; k < flat_.neighbor_offsets[p + 1]; ++k)
+        count += connection_.weights[k] != 0 && unknown[flat_.neighbors[k]] >= 0;
+      row_offsets[row + 1] = row_offsets[row] + count;
+    }
+    std::vector<int> columns(std::size_t(row_offsets.back()));
+    std::vector<Complex> values(columns.size());
+    Complex_vector b = Complex_vector::Zero(size);
     for (std::size_t row = 0; row < unknowns.size(); ++row) {
       const Index p = unknowns[row];
       const double d = degree(p);
@@ -251,13 +262,14 @@ class Smooth_field_solver {
         diagonal += weight;
         b[row] += weight * target[p];
       }
-      triplets.emplace_back(Eigen::Index(row), Eigen::Index(row), Complex(diagonal));
+      int entry = row_offsets[row];
+      columns[std::size_t(entry)] = int(row), values[std::size_t(entry)] = Complex(diagonal), ++entry;
       for (Index k = flat_.neighbor_offsets[p]; k < flat_.neighbor_offsets[p + 1]; ++k) {
+        if (connection_.weights[k] == 0) continue;
         const Index j = flat_.neighbors[k];
         const Complex off = -connection_.weights[k] * transport_factor(k);
-        if (connection_.weights[k] == 0) continue;
         if (unknown[j] >= 0)
-          triplets.emplace_back(Eigen::Index(row), Eigen::Index(unknown[j]), off);
+          columns[std::size_t(entry)] = int(unknown[j]), values[std::size_t(entry)] = off, ++entry;
         else
           b[row] -= off * z[j];  // a known value: constrained, or isolated
       }
@@ -268,10 +280,10 @@ class Smooth_field_solver {
     using Solver_traits_direct = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Complex_matrix>>;
     typename Solver_traits_cg::Matrix matrix;
     {
-      Complex_matrix assembled(Eigen::Index(unknowns.size()), Eigen::Index(unknowns.size()));
-      assembled.setFromTriplets(triplets.begin(), triplets.end());
-      triplets = {};
-      matrix.eigen_object() = std::move(assembled);
+      // the change of storage order is a counting-sort transpose: it also sorts each column's rows
+      const Eigen::Map<const Eigen::SparseMatrix<Complex, Eigen::RowMajor, int>> assembled(
+          size, size, Eigen::Index(values.size()), row_offsets.data(), columns.data(), values.data());
+      matrix.eigen_object() = Complex_matrix(assembled);
     }
     Complex_vector x(b.size());
     const Complex_vector guess = warm_start(unknowns, unknown, is_constrained, z);
