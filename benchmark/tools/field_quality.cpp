@@ -62,9 +62,6 @@ constexpr double minimal_projected_length = 1e-12;
 /// the paper's literal feature tests (METHOD.md §4): c_kappa = 3 and theta = 2 on an absolute residual.
 constexpr double literal_curvature_threshold = 3.0;
 constexpr double literal_edge_threshold = 2.0;
-/// compute_smooth_field's default constraint weight (hard constraints): what the chain uses, since it does
-/// not pass `internal::default_constraint_weight` on.
-constexpr double effective_default_constraint_weight = 0.0;
 
 /// The field's tunable parameters; lengths in units of the median edge length l.
 struct Settings {
@@ -73,7 +70,7 @@ struct Settings {
   double strength_threshold = prominent::internal::default_strength_threshold_factor;
   double base_scale = prominent::internal::default_base_scale_factor;
   double fit_radius = prominent::internal::default_fit_radius_factor;
-  double constraint_weight = effective_default_constraint_weight;
+  double constraint_weight = prominent::internal::default_constraint_weight;
   double literal_edge_threshold = 0;  ///< 0: the relative residual test; > 0: the paper's theta
 
   /// returns the settings as a tuple, for ordering and comparison.
