@@ -3,9 +3,10 @@
 
 #include <prominent/compute_base_normals.h>
 
+#include "support/test_meshes.h"
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -27,95 +28,9 @@ using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
 
 constexpr double degree = M_PI / 180;
 
-/// A triangle soup in double precision, turned into any mesh type by `to_mesh`.
-struct Soup {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::vector<std::size_t>> triangles;
-};
-
-template <typename Mesh>
-Mesh to_mesh(const Soup& soup, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& transform = {}) {
-  using Point = typename boost::property_traits<
-      typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type;
-  std::vector<Point> points;
-  for (const Eigen::Vector3d& p : soup.points) {
-    const Eigen::Vector3d q = transform ? transform(p) : p;
-    points.emplace_back(q.x(), q.y(), q.z());
-  }
-  Mesh mesh;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
-  return mesh;
-}
-
-/// an (n x n)-vertex grid of spacing 1 centred at the origin, in-plane jitter of +-`jitter`, random
-/// diagonals, counter-clockwise seen from +z, lifted to z = height(x, y).
-Soup make_height_field(int n, double jitter, unsigned seed,
-                       const std::function<double(double, double)>& height) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> offset(-jitter, jitter);
-  std::bernoulli_distribution flip(0.5);
-  Soup soup;
-  const double half = 0.5 * (n - 1);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double x = i - half + offset(rng), y = j - half + offset(rng);
-      soup.points.emplace_back(x, y, height(x, y));
-    }
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const std::size_t a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
-      if (flip(rng)) {
-        soup.triangles.push_back({a, b, c});
-        soup.triangles.push_back({a, c, d});
-      } else {
-        soup.triangles.push_back({a, b, d});
-        soup.triangles.push_back({b, c, d});
-      }
-    }
-  return soup;
-}
-
-/// a unit sphere: an icosahedron split `levels` times into four, projected on the sphere, outward.
-Soup make_sphere(int levels) {
-  const double t = (1 + std::sqrt(5.)) / 2;
-  Soup soup;
-  for (const auto& p : std::vector<std::array<double, 3>>{{-1, t, 0},
-                                                          {1, t, 0},
-                                                          {-1, -t, 0},
-                                                          {1, -t, 0},
-                                                          {0, -1, t},
-                                                          {0, 1, t},
-                                                          {0, -1, -t},
-                                                          {0, 1, -t},
-                                                          {t, 0, -1},
-                                                          {t, 0, 1},
-                                                          {-t, 0, -1},
-                                                          {-t, 0, 1}})
-    soup.points.push_back(Eigen::Vector3d(p[0], p[1], p[2]).normalized());
-  soup.triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                    {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<std::size_t, std::size_t>, std::size_t> midpoints;
-    auto midpoint = [&](std::size_t a, std::size_t b) {
-      const auto key = std::minmax(a, b);
-      auto it = midpoints.find(key);
-      if (it != midpoints.end()) return it->second;
-      soup.points.push_back((soup.points[a] + soup.points[b]).normalized());
-      return midpoints[key] = soup.points.size() - 1;
-    };
-    std::vector<std::vector<std::size_t>> finer;
-    for (const auto& f : soup.triangles) {
-      const std::size_t ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
-      finer.push_back({f[0], ab, ca});
-      finer.push_back({f[1], bc, ab});
-      finer.push_back({f[2], ca, bc});
-      finer.push_back({ab, bc, ca});
-    }
-    soup.triangles = std::move(finer);
-  }
-  return soup;
-}
+using prominent::test::build_mesh;
+using prominent::test::make_height_field;
+using prominent::test::Soup;
 
 template <typename Mesh>
 using Kernel_of = typename CGAL::Kernel_traits<typename boost::property_traits<
@@ -162,7 +77,7 @@ TYPED_TEST(BaseNormals, EqualPlaneNormalUnderBump) {
   // a bump of height 1.5 l and width 2 l tilts the surface normals by up to ~20 degrees; the base
   // normal at the default scale (6 l) sees the bump as relief and stays within 1 degree of the plane's
   constexpr double tolerance = 1 * degree;
-  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(41, 0.3, 7, bump));
+  const TypeParam mesh = build_mesh<TypeParam>(make_height_field(41, 0.3, 7, bump));
   prominent::Base_normals_result result;
   const auto normals = base_normals(mesh, result);
   double largest = 0;
@@ -182,7 +97,7 @@ TYPED_TEST(BaseNormals, EqualPlaneNormalUnderBump) {
 
 TYPED_TEST(BaseNormals, AreRadialOnSphere) {
   constexpr double tolerance = 0.25 * degree;
-  const TypeParam mesh = to_mesh<TypeParam>(make_sphere(4));
+  const TypeParam mesh = build_mesh<TypeParam>(prominent::test::make_sphere(1, 4));
   prominent::Base_normals_result result;
   const auto normals = base_normals(mesh, result);
   const auto points = points_of(mesh);
@@ -195,7 +110,7 @@ TYPED_TEST(BaseNormals, AreRadialOnSphere) {
 }
 
 TYPED_TEST(BaseNormals, ResolveTheScaleInEdgeLengthsOrMeshUnits) {
-  const TypeParam mesh = to_mesh<TypeParam>(make_sphere(3));
+  const TypeParam mesh = build_mesh<TypeParam>(prominent::test::make_sphere(1, 3));
   prominent::Base_normals_result result;
   base_normals(mesh, result);
   EXPECT_GT(result.median_edge_length, 0.);
@@ -214,7 +129,7 @@ TYPED_TEST(BaseNormals, IgnoreFacesCloseOnlyInSpace) {
   const std::size_t offset = sheets.points.size();
   sheets.points.insert(sheets.points.end(), bottom.points.begin(), bottom.points.end());
   for (auto f : bottom.triangles) sheets.triangles.push_back({f[0] + offset, f[2] + offset, f[1] + offset});
-  const TypeParam mesh = to_mesh<TypeParam>(sheets);
+  const TypeParam mesh = build_mesh<TypeParam>(sheets);
   prominent::Base_normals_result result;
   const auto normals = base_normals(mesh, result);
   const auto points = points_of(mesh);
@@ -227,13 +142,13 @@ TYPED_TEST(BaseNormals, IgnoreFacesCloseOnlyInSpace) {
 TYPED_TEST(BaseNormals, AreInvariantUnderRotationTranslationAndScaling) {
   constexpr double tolerance = 1e-9;  // radians; only rounding differs
   const Soup soup = make_height_field(25, 0.3, 11, bump);
-  const TypeParam mesh = to_mesh<TypeParam>(soup);
+  const TypeParam mesh = build_mesh<TypeParam>(soup);
   prominent::Base_normals_result result;
   const auto reference = base_normals(mesh, result);
   const Eigen::Matrix3d rotation =
       Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix();
   for (double scale : {1e-3, 1., 1e3}) {
-    const TypeParam moved = to_mesh<TypeParam>(soup, [&](const Eigen::Vector3d& p) {
+    const TypeParam moved = build_mesh<TypeParam>(soup, [&](const Eigen::Vector3d& p) {
       return Eigen::Vector3d(scale * (rotation * p) + Eigen::Vector3d(5, -3, 2));
     });
     const auto normals = base_normals(moved, result);
@@ -318,7 +233,7 @@ TYPED_TEST(BaseNormals, AgreeWithTheFaceByFaceDefinition) {
   // patches at 2 sigma_b: 0.11 degrees median, 0.5 at the 99th percentile on the synthetic reliefs
   constexpr double rounding_tolerance = 1e-9, median_tolerance = 0.5 * degree,
                    percentile_tolerance = 2 * degree;
-  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(61, 0.3, 13, relief));
+  const TypeParam mesh = build_mesh<TypeParam>(make_height_field(61, 0.3, 13, relief));
   prominent::Base_normals_result result;
   const auto normals = base_normals(mesh, result);
   EXPECT_FALSE(result.is_summed_by_patches);
@@ -345,7 +260,7 @@ TYPED_TEST(BaseNormals, AreNearlyRadialOnSphereWhenSummedByPatches) {
   // sigma_b = 0.47 R: the faces at 2 sigma_b are tilted by 54 degrees, and cutting whole patches there
   // tilts the sum by up to 1.5 degrees (the face sums: 0.1)
   constexpr double tolerance = 2.5 * degree;
-  const TypeParam mesh = to_mesh<TypeParam>(make_sphere(4));
+  const TypeParam mesh = build_mesh<TypeParam>(prominent::test::make_sphere(1, 4));
   prominent::Base_normals_result result;
   base_normals(mesh, result);
   const auto normals = patch_sum_base_normals(mesh, result.base_scale, 0, result);
@@ -364,7 +279,7 @@ TYPED_TEST(BaseNormals, IgnoreFacesCloseOnlyInSpaceWhenSummedByPatches) {
   const std::size_t offset = sheets.points.size();
   sheets.points.insert(sheets.points.end(), bottom.points.begin(), bottom.points.end());
   for (auto f : bottom.triangles) sheets.triangles.push_back({f[0] + offset, f[2] + offset, f[1] + offset});
-  const TypeParam mesh = to_mesh<TypeParam>(sheets);
+  const TypeParam mesh = build_mesh<TypeParam>(sheets);
   prominent::Base_normals_result result;
   base_normals(mesh, result);
   const auto normals = patch_sum_base_normals(mesh, result.base_scale, 0, result);
@@ -378,7 +293,7 @@ TYPED_TEST(BaseNormals, IgnoreFacesCloseOnlyInSpaceWhenSummedByPatches) {
 TYPED_TEST(BaseNormals, AreInvariantUnderRotationTranslationAndScalingWhenSummedByPatches) {
   constexpr double tolerance = 1e-9;  // radians: the patches are the same, only rounding differs
   const Soup soup = make_height_field(25, 0.3, 11, bump);
-  const TypeParam mesh = to_mesh<TypeParam>(soup);
+  const TypeParam mesh = build_mesh<TypeParam>(soup);
   prominent::Base_normals_result result;
   base_normals(mesh, result);
   const double sigma = result.base_scale;
@@ -386,7 +301,7 @@ TYPED_TEST(BaseNormals, AreInvariantUnderRotationTranslationAndScalingWhenSummed
   const Eigen::Matrix3d rotation =
       Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix();
   for (double scale : {1e-3, 1e3}) {
-    const TypeParam moved = to_mesh<TypeParam>(soup, [&](const Eigen::Vector3d& p) {
+    const TypeParam moved = build_mesh<TypeParam>(soup, [&](const Eigen::Vector3d& p) {
       return Eigen::Vector3d(scale * (rotation * p) + Eigen::Vector3d(5, -3, 2));
     });
     const auto normals = patch_sum_base_normals(moved, scale * sigma, 1, result);
@@ -398,7 +313,7 @@ TYPED_TEST(BaseNormals, AreInvariantUnderRotationTranslationAndScalingWhenSummed
 }
 
 TYPED_TEST(BaseNormals, AreIdenticalForAnyThreadCountWhenSummedByPatches) {
-  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(45, 0.3, 5, relief));
+  const TypeParam mesh = build_mesh<TypeParam>(make_height_field(45, 0.3, 5, relief));
   prominent::Base_normals_result result;
   base_normals(mesh, result);
   const double sigma = result.base_scale;
@@ -412,7 +327,7 @@ TYPED_TEST(BaseNormals, AreIdenticalForAnyThreadCountWhenSummedByPatches) {
 }
 
 TYPED_TEST(BaseNormals, AreIdenticalForAnyThreadCount) {
-  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(45, 0.3, 5, bump));
+  const TypeParam mesh = build_mesh<TypeParam>(make_height_field(45, 0.3, 5, bump));
   prominent::Base_normals_result result;
   const auto one = base_normals(mesh, result, prominent::parameters::number_of_threads(1));
   const auto two = base_normals(mesh, result, prominent::parameters::number_of_threads(2));
@@ -424,9 +339,9 @@ TYPED_TEST(BaseNormals, AreIdenticalForAnyThreadCount) {
 }
 
 TEST(BaseNormals, RunWithExactConstructionsKernel) {
-  const Soup soup = make_sphere(2);
-  const auto exact = to_mesh<CGAL::Surface_mesh<Epeck::Point_3>>(soup);
-  const auto inexact = to_mesh<CGAL::Surface_mesh<Epick::Point_3>>(soup);
+  const Soup soup = prominent::test::make_sphere(1, 2);
+  const auto exact = build_mesh<CGAL::Surface_mesh<Epeck::Point_3>>(soup);
+  const auto inexact = build_mesh<CGAL::Surface_mesh<Epick::Point_3>>(soup);
   prominent::Base_normals_result exact_result, inexact_result;
   const auto exact_normals = base_normals(exact, exact_result, prominent::parameters::base_scale(0.3));
   const auto inexact_normals = base_normals(inexact, inexact_result, prominent::parameters::base_scale(0.3));

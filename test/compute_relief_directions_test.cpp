@@ -5,9 +5,10 @@
 
 #include <prominent/compute_relief_directions.h>
 
+#include "support/test_meshes.h"
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -230,54 +231,13 @@ TEST(HeightImageFit, NormalCurvatureIsConvexPositive) {
 
 // ---- relief directions on meshes ----
 
-struct Soup {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::vector<std::size_t>> triangles;
-};
+using prominent::test::build_mesh;
+using prominent::test::make_height_field;
+using prominent::test::Soup;
 
 template <typename Mesh>
 using Kernel_of = typename CGAL::Kernel_traits<typename boost::property_traits<
     typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type>::Kernel;
-
-template <typename Mesh>
-Mesh to_mesh(const Soup& soup, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& transform = {}) {
-  std::vector<typename Kernel_of<Mesh>::Point_3> points;
-  for (const Eigen::Vector3d& p : soup.points) {
-    const Eigen::Vector3d q = transform ? transform(p) : p;
-    points.emplace_back(q.x(), q.y(), q.z());
-  }
-  Mesh mesh;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
-  return mesh;
-}
-
-/// an (n x n)-vertex grid of spacing 1 centred at the origin, in-plane jitter of +-`jitter`, random
-/// diagonals, counter-clockwise seen from +z, lifted to z = height(x, y).
-Soup make_height_field(int n, double jitter, unsigned seed,
-                       const std::function<double(double, double)>& height) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> offset(-jitter, jitter);
-  std::bernoulli_distribution flip(0.5);
-  Soup soup;
-  const double half = 0.5 * (n - 1);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double x = i - half + offset(rng), y = j - half + offset(rng);
-      soup.points.emplace_back(x, y, height(x, y));
-    }
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const std::size_t a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
-      if (flip(rng)) {
-        soup.triangles.push_back({a, b, c});
-        soup.triangles.push_back({a, c, d});
-      } else {
-        soup.triangles.push_back({a, b, d});
-        soup.triangles.push_back({b, c, d});
-      }
-    }
-  return soup;
-}
 
 /// the step edge of the tests: height H (1 - tanh(x / w)) / 2, high side at x < 0, edge along y.
 constexpr double step_height = 2, step_width = 1.5;
@@ -355,7 +315,7 @@ TYPED_TEST(ReliefDirections, IsPerpendicularToStepEdge) {
   constexpr double median_tolerance = 0.5 * degree, high_quantile_tolerance = 1.5 * degree;
   // the step as defined (high side at x < 0) and mirrored (high side at x > 0): g points uphill in both
   for (double uphill : {-1., 1.}) {
-    const TypeParam mesh = to_mesh<TypeParam>(
+    const TypeParam mesh = build_mesh<TypeParam>(
         make_height_field(41, 0.3, 17, [&](double x, double y) { return step(-uphill * x, y); }));
     const Reliefs reliefs = relief_directions(mesh);
     std::vector<double> errors;
@@ -379,7 +339,7 @@ TYPED_TEST(ReliefDirections, IsPerpendicularToStepEdge) {
 TYPED_TEST(ReliefDirections, IsTangentToGivenSurfaceNormals) {
   // with the exact base normal (z) and the exact surface normals of the step given as maps
   using Kernel = Kernel_of<TypeParam>;
-  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(41, 0.3, 19, step));
+  const TypeParam mesh = build_mesh<TypeParam>(make_height_field(41, 0.3, 19, step));
   auto base = get(CGAL::dynamic_vertex_property_t<typename Kernel::Vector_3>(), mesh);
   auto normals = get(CGAL::dynamic_vertex_property_t<typename Kernel::Vector_3>(), mesh);
   for (auto v : vertices(mesh)) {
@@ -406,7 +366,7 @@ TYPED_TEST(ReliefDirections, IsTangentToGivenSurfaceNormals) {
 }
 
 TYPED_TEST(ReliefDirections, MarkStepsByResidualAndStrength) {
-  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(41, 0.3, 23, step));
+  const TypeParam mesh = build_mesh<TypeParam>(make_height_field(41, 0.3, 23, step));
   // sigma_b 6 l: the flat region |x| > 16 must lie beyond the base normals' 2 sigma_b support
   const Reliefs reliefs =
       relief_directions(mesh, 0, [](const auto& np) { return np.base_scale(prominent::edge_lengths(6)); });
@@ -437,12 +397,12 @@ TYPED_TEST(ReliefDirections, MarkStepsByResidualAndStrength) {
 
 TYPED_TEST(ReliefDirections, IsInvariantUnderRotationTranslationAndScaling) {
   const Soup soup = make_height_field(31, 0.3, 29, step);
-  const TypeParam mesh = to_mesh<TypeParam>(soup);
+  const TypeParam mesh = build_mesh<TypeParam>(soup);
   const Reliefs reference = relief_directions(mesh);
   const Eigen::Matrix3d rotation =
       Eigen::AngleAxisd(2.1, Eigen::Vector3d(3, 1, -1).normalized()).toRotationMatrix();
   for (double scale : {1e-3, 1., 1e3}) {
-    const TypeParam moved = to_mesh<TypeParam>(soup, [&](const Eigen::Vector3d& p) {
+    const TypeParam moved = build_mesh<TypeParam>(soup, [&](const Eigen::Vector3d& p) {
       return Eigen::Vector3d(scale * (rotation * p) + Eigen::Vector3d(-4, 8, 1));
     });
     const Reliefs reliefs = relief_directions(moved);
@@ -461,7 +421,7 @@ TYPED_TEST(ReliefDirections, IsInvariantUnderRotationTranslationAndScaling) {
 }
 
 TYPED_TEST(ReliefDirections, IsIdenticalForAnyThreadCount) {
-  const TypeParam mesh = to_mesh<TypeParam>(make_height_field(45, 0.3, 31, step));
+  const TypeParam mesh = build_mesh<TypeParam>(make_height_field(45, 0.3, 31, step));
   const Reliefs one = relief_directions(mesh, 1);
   const Reliefs two = relief_directions(mesh, 2);
   for (std::size_t i = 0; i < one.directions.size(); ++i) {
@@ -474,8 +434,8 @@ TYPED_TEST(ReliefDirections, IsIdenticalForAnyThreadCount) {
 
 TEST(ReliefDirections, RunWithExactConstructionsKernel) {
   const Soup soup = make_height_field(13, 0.3, 37, step);
-  const auto exact = to_mesh<CGAL::Surface_mesh<Epeck::Point_3>>(soup);
-  const auto inexact = to_mesh<CGAL::Surface_mesh<Epick::Point_3>>(soup);
+  const auto exact = build_mesh<CGAL::Surface_mesh<Epeck::Point_3>>(soup);
+  const auto inexact = build_mesh<CGAL::Surface_mesh<Epick::Point_3>>(soup);
   const Reliefs exact_reliefs = relief_directions(exact);
   const Reliefs inexact_reliefs = relief_directions(inexact);
   for (std::size_t i = 0; i < exact_reliefs.directions.size(); ++i) {
@@ -503,7 +463,7 @@ TEST(ReliefDirections, CountFailuresAndFallbacksOnStrips) {
   // 2 rows: y^2 = y on every neighbourhood, neither a cubic nor a quadratic is determined; 3 rows: the
   // quadratic is, the cubic is not; 5 rows: the cubic is (but the rows near the sides need a wider ball)
   for (int rows : {2, 3, 5}) {
-    const auto mesh = to_mesh<CGAL::Surface_mesh<Epick::Point_3>>(make_strip(rows));
+    const auto mesh = build_mesh<CGAL::Surface_mesh<Epick::Point_3>>(make_strip(rows));
     // a 2.5 l disk: smaller than the default, so that the side rows must widen it
     const Reliefs reliefs = relief_directions(
         mesh, 0, [](const auto& np) { return np.fit_radius(prominent::edge_lengths(2.5)); });

@@ -89,13 +89,47 @@ inline Soup make_patch(const std::function<Eigen::Vector3d(double, double)>& sur
   return soup;
 }
 
-/// builds a mesh of type Mesh (Surface_mesh, Polyhedron_3, ...) from `soup`, keeping the point order.
+/// returns an (n x n)-vertex grid of spacing 1 centred at the origin, in-plane jitter of +-`jitter`,
+/// random diagonals (seeded), counter-clockwise seen from +z, lifted to z = height(x, y).
+inline Soup make_height_field(int n, double jitter, unsigned seed,
+                              const std::function<double(double, double)>& height) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> offset(-jitter, jitter);
+  std::bernoulli_distribution flip(0.5);
+  Soup soup;
+  const double half = 0.5 * (n - 1);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = i - half + offset(rng), y = j - half + offset(rng);
+      soup.points.emplace_back(x, y, height(x, y));
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const std::size_t a = std::size_t(j * n + i), b = a + 1, c = a + std::size_t(n) + 1,
+                        d = a + std::size_t(n);
+      if (flip(rng)) {
+        soup.triangles.push_back({a, b, c});
+        soup.triangles.push_back({a, c, d});
+      } else {
+        soup.triangles.push_back({a, b, d});
+        soup.triangles.push_back({b, c, d});
+      }
+    }
+  return soup;
+}
+
+/// builds a mesh of type Mesh (Surface_mesh, Polyhedron_3, any kernel) from `soup`, keeping the point
+/// order; `transform`, when given, moves every point first.
 template <typename Mesh>
-Mesh build_mesh(const Soup& soup) {
+Mesh build_mesh(const Soup& soup,
+                const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& transform = {}) {
   using Point = typename boost::property_traits<
       typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
   std::vector<Point> points;
-  for (const auto& p : soup.points) points.emplace_back(p.x(), p.y(), p.z());
+  for (const Eigen::Vector3d& p : soup.points) {
+    const Eigen::Vector3d q = transform ? transform(p) : p;
+    points.emplace_back(q.x(), q.y(), q.z());
+  }
   std::vector<std::vector<std::size_t>> polygons;
   for (const auto& t : soup.triangles) polygons.push_back({t[0], t[1], t[2]});
   Mesh mesh;
