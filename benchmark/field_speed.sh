@@ -34,9 +34,9 @@ for vertices in 100000 1000000; do
   plain[$vertices]="$(python3 - "$json" "$vertices" <<'EOF'
 import json, sys
 runs = json.load(open(sys.argv[1]))["benchmarks"]
-name = "plain_cgal_jet_fitting/%s" % sys.argv[2]
 for run in runs:
-    if run["name"].startswith(name) and run.get("aggregate_name") == "median":
+    parts = run["name"].split("/")
+    if parts[0] == "plain_cgal_jet_fitting" and parts[1] == sys.argv[2] and run.get("aggregate_name") == "median":
         print("%.2f" % (run["real_time"] / 1000.0))  # milliseconds to seconds
 EOF
 )"
