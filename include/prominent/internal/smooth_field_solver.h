@@ -59,8 +59,11 @@ using Complex = std::complex<double>;
 using Complex_matrix = Eigen::SparseMatrix<Complex>;
 using Complex_vector = Eigen::Matrix<Complex, Eigen::Dynamic, 1>;
 
-/// relative weight of the pull towards the given directions in components without constraints.
-constexpr double unconstrained_pull = 1e-6;
+/// relative weight of the pull towards the given directions in components without constraints: the
+/// field there is r smoothed over ~1/sqrt(pull) ~ 30 edges. The pull is also the smallest eigenvalue of
+/// such a component's block, which bounds CG's convergence: on the dragon (437k vertices, 138 components
+/// without features) 1e-6 took 66 iterations and 1e-3 takes 25 (13 on a one-component relief).
+constexpr double unconstrained_pull = 1e-3;
 /// below this fraction of the typical magnitude, a solved z carries no reliable direction.
 constexpr double vanishing_magnitude = 1e-9;
 
