@@ -12,7 +12,7 @@ foreach(source ${tool_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-  target_link_libraries(${name} PRIVATE prominent_synthetic prominent_io prominent_surface_mesh prominent_warnings)
+  target_link_libraries(${name} PRIVATE prominent_synthetic prominent_io prominent_surface_mesh prominent_render prominent_warnings)
   target_precompile_headers(${name} REUSE_FROM prominent_pch)
 endforeach()
 
@@ -21,7 +21,7 @@ file(GLOB benchmark_sources CONFIGURE_DEPENDS bench_*.cpp)
 if(benchmark_FOUND AND benchmark_sources)
   add_executable(prominent_benchmark ${benchmark_sources})
   set_target_properties(prominent_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-  target_link_libraries(prominent_benchmark PRIVATE prominent_synthetic prominent_io prominent_surface_mesh
+  target_link_libraries(prominent_benchmark PRIVATE prominent_synthetic prominent_io prominent_surface_mesh prominent_render
                         prominent_warnings benchmark::benchmark)
   target_precompile_headers(prominent_benchmark REUSE_FROM prominent_pch)
 endif()

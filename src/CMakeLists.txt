@@ -20,10 +20,23 @@ add_library(prominent::surface_mesh ALIAS prominent_surface_mesh)
 target_link_libraries(prominent_surface_mesh PUBLIC prominent::prominent PRIVATE prominent_warnings)
 target_precompile_headers(prominent_surface_mesh REUSE_FROM prominent_pch)
 
+# The headless renderer: plain C++ over flat arrays (no CGAL), PNG through libpng.
+find_package(PNG REQUIRED)
+file(GLOB render_sources CONFIGURE_DEPENDS render/*.cpp)
+add_library(prominent_render STATIC ${render_sources})
+add_library(prominent::render ALIAS prominent_render)
+target_include_directories(prominent_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_compile_features(prominent_render PUBLIC cxx_std_17)
+target_link_libraries(prominent_render PRIVATE PNG::PNG prominent_warnings)
+if(TARGET TBB::tbb)
+  target_link_libraries(prominent_render PRIVATE TBB::tbb)
+  target_compile_definitions(prominent_render PRIVATE PROMINENT_RENDER_WITH_TBB)
+endif()
+
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(prominent_cli ${cli_sources})
 set_target_properties(prominent_cli PROPERTIES OUTPUT_NAME prominent RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(prominent_cli PRIVATE prominent_io prominent_surface_mesh prominent_warnings
+target_link_libraries(prominent_cli PRIVATE prominent_io prominent_surface_mesh prominent_render prominent_warnings
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_precompile_headers(prominent_cli REUSE_FROM prominent_pch)
 install(TARGETS prominent_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

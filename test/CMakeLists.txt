@@ -4,7 +4,7 @@ include(GoogleTest)
 
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(prominent_tests ${test_sources})
-target_link_libraries(prominent_tests PRIVATE prominent_io prominent_surface_mesh prominent_synthetic
+target_link_libraries(prominent_tests PRIVATE prominent_io prominent_surface_mesh prominent_render prominent_synthetic
                       prominent_warnings GTest::gtest_main)
 target_precompile_headers(prominent_tests REUSE_FROM prominent_pch)
 target_compile_definitions(prominent_tests PRIVATE

@@ -42,6 +42,14 @@ Command add_info_command(CLI::App& app);
 Command add_curvature_command(CLI::App& app);
 /// registers `prominent field`.
 Command add_field_command(CLI::App& app);
+/// registers `prominent color`.
+Command add_color_command(CLI::App& app);
+/// registers `prominent render`.
+Command add_render_command(CLI::App& app);
+/// registers `prominent compare`.
+Command add_compare_command(CLI::App& app);
+/// registers `prominent curves`.
+Command add_curves_command(CLI::App& app);
 
 /// Options every mesh-processing subcommand takes.
 struct Common_options {

@@ -62,6 +62,8 @@ Field_values compute_field(const Mesh& mesh, const Field_settings& settings) {
   values.base_normals.resize(n);
   values.relief_directions.resize(n);
   values.relief_residuals.resize(n);
+  values.relief_strengths.resize(n);
+  values.relief_curvatures.resize(n);
   values.alphas.resize(n);
   values.betas.resize(n);
   values.prominent_directions.resize(n);
@@ -86,6 +88,8 @@ Field_values compute_field(const Mesh& mesh, const Field_settings& settings) {
                       .base_normal_map(CGAL::make_property_map(values.base_normals))
                       .relief_direction_map(CGAL::make_property_map(values.relief_directions))
                       .relief_residual_map(CGAL::make_property_map(values.relief_residuals))
+                      .relief_strength_map(CGAL::make_property_map(values.relief_strengths))
+                      .relief_curvature_map(CGAL::make_property_map(values.relief_curvatures))
                       .alpha_map(CGAL::make_property_map(values.alphas))
                       .beta_map(CGAL::make_property_map(values.betas))
                       .prominent_curvature_map(CGAL::make_property_map(values.prominent_curvatures));

@@ -42,6 +42,8 @@ struct Field_values {
   std::vector<Kernel::Vector_3> base_normals;
   std::vector<Kernel::Vector_3> relief_directions;     ///< g
   std::vector<double> relief_residuals;                ///< eps_r in [0, 1]
+  std::vector<double> relief_strengths;   ///< height variation of the fitted step (mesh units)
+  std::vector<double> relief_curvatures;  ///< kappa(g) of the height image fit; relief edges: its zeros
   std::vector<double> alphas, betas;                   ///< Eq. 2 and Eq. 4
   std::vector<Kernel::Vector_3> prominent_directions;  ///< unit tangent vectors, a line field
   std::vector<double> prominent_curvatures;            ///< kappa(s), convex-positive

@@ -1,0 +1,59 @@
+// Prominent coloring (paper Eq. 9): the normal curvature along the prominent field, mapped to grey levels
+// through 1/2 + arctan(lambda x) / pi with lambda chosen from the data, written as vertex colours.
+// Usage: compute_coloring [mesh.off [out.ply]]   (default: a plane with a raised ring, built in code)
+#include <prominent/compute_coloring.h>
+#include <prominent/compute_prominent_field.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/Color.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <vector>
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Vertex = Mesh::Vertex_index;
+
+int main(int argc, char* argv[]) {
+  Mesh mesh;
+  if (argc > 1) {
+    if (!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh)) {
+      std::cerr << "Invalid input file." << std::endl;
+      return EXIT_FAILURE;
+    }
+  } else {  // a ring two edges high, its steps 1.5 edges wide, on a 60 x 60 plane
+    CGAL::make_grid(
+        60, 60, mesh,
+        [](std::size_t i, std::size_t j) {
+          const double d = std::abs(std::hypot(double(i) - 30, double(j) - 30) - 15) - 4;
+          return Kernel::Point_3(double(i), double(j), 2 * 0.5 * (1 - std::tanh(d / 1.5)));
+        },
+        true);
+  }
+  auto field = mesh.add_property_map<Vertex, Kernel::Vector_3>("v:prominent").first;
+  auto curvature = mesh.add_property_map<Vertex, double>("v:prominent_curvature").first;
+  const prominent::Prominent_field_result result = prominent::compute_prominent_field(
+      mesh, field, prominent::parameters::prominent_curvature_map(curvature));
+  if (!result.is_solved) {
+    std::cerr << "The field solve failed." << std::endl;
+    return EXIT_FAILURE;
+  }
+  // lambda from this mesh; reuse `mapping` to colour other meshes of a batch alike.
+  const std::vector<double> values(curvature.begin(), curvature.end());
+  const prominent::Color_mapping mapping =
+      prominent::Color_mapping::arctan(prominent::arctan_lambda_from_data(values), prominent::Color_map_name::grey);
+  auto colors = mesh.add_property_map<Vertex, CGAL::IO::Color>("v:color").first;
+  const prominent::Coloring_result coloring = prominent::compute_coloring(mesh, curvature, colors, mapping);
+  std::cout << "lambda " << mapping.lambda() << "; kappa(s) from " << coloring.minimum << " to " << coloring.maximum
+            << ", grey from " << coloring.lowest_value << " to " << coloring.highest_value << "\n";
+  if (argc > 2 && !CGAL::IO::write_polygon_mesh(argv[2], mesh, CGAL::parameters::vertex_color_map(colors))) {
+    std::cerr << "Cannot write " << argv[2] << std::endl;
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}

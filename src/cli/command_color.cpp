@@ -1,0 +1,75 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// `prominent color MESH -o OUT.ply`: prominent coloring (paper §5, Eq. 9; METHOD.md §7) or a baseline
+// (mean or maximal curvature) as red green blue, plus the scalar and every column `prominent field` writes.
+
+#include "field_chain.h"
+#include "figures.h"
+
+#include <memory>
+#include <sstream>
+
+namespace prominent::cli {
+
+namespace {
+
+struct Color_options {
+  std::string input;
+  std::string output;
+  std::string method = "prominent";
+  Coloring_options coloring;
+  Field_chain_options chain;
+  Common_options common;
+};
+
+/// runs the subcommand.
+int run_color(const Color_options& options) {
+  check_output_path(options.output, options.input, {".ply"});
+  const Messages messages(options.common.is_quiet);
+  const Thread_limit thread_limit(options.common.threads);
+  const surface_mesh::Field_settings settings = resolve_field_settings(options.chain, options.common.threads);
+  Loaded_mesh loaded = load_mesh(options.input, messages);
+
+  const auto start = std::chrono::steady_clock::now();
+  const surface_mesh::Field_values values = run_field_chain(loaded.mesh, options.input, settings, messages);
+  const Curvature_scalar kind = curvature_scalar_names().at(options.method);
+  const std::vector<double> scalars = curvature_scalars(values, kind);
+  const Color_mapping mapping = make_mapping(scalars, options.coloring, options.method + " curvature", messages);
+
+  io::Vertex_table table = make_field_table(values);
+  const std::string column = scalar_column_name(kind);
+  if (!table.find(column)) table.add(column, std::vector<float>(scalars.begin(), scalars.end()));
+  table.colors.resize(scalars.size());
+  for (std::size_t v = 0; v < scalars.size(); ++v) table.colors[v] = mapping.color(scalars[v]);
+  io::write_mesh(options.output, loaded.mesh, table, io::Write_options{options.input});
+
+  if (!loaded.attributes.columns.empty() || !loaded.attributes.colors.empty())
+    messages.print("note: the input's own vertex properties are not carried over");
+  std::ostringstream summary;
+  summary.precision(3);
+  summary << "color: " << scalars.size() << " vertices in " << seconds_since(start) << " s; wrote "
+          << options.output << " (red green blue, " << column << ", the field's columns)";
+  messages.print(summary.str());
+  return exit_success;
+}
+
+}  // namespace
+
+Command add_color_command(CLI::App& app) {
+  auto options = std::make_shared<Color_options>();
+  CLI::App* command = app.add_subcommand(
+      "color", "prominent coloring (or mean / maximal curvature) as vertex colours of a binary PLY");
+  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
+  command->add_option("-o,--output", options->output, "output .ply")->required();
+  command
+      ->add_option("--method", options->method,
+                   "prominent: kappa(s) along the prominent field (Eq. 9); mean: (k1 + k2) / 2; max: k1 of "
+                   "largest magnitude; max-signed: max(k1, k2)")
+      ->check(CLI::IsMember(curvature_scalar_names()))
+      ->capture_default_str();
+  add_coloring_options(*command, options->coloring);
+  add_field_chain_options(*command, options->chain);
+  add_common_options(*command, options->common);
+  return Command{command, [options] { return run_color(*options); }};
+}
+
+}  // namespace prominent::cli

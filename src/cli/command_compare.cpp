@@ -1,0 +1,83 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// `prominent compare MESH -o SHEET.png`: the paper's Fig. 16 as one image: the mesh shaded, then its mean,
+// maximal and prominent curvature colourings side by side, in the same view, each with its own data-chosen
+// lambda (equal saturation), labelled.
+
+#include "field_chain.h"
+#include "figures.h"
+
+#include <memory>
+#include <sstream>
+
+namespace prominent::cli {
+
+namespace {
+
+struct Compare_options {
+  std::string input;
+  std::string output;
+  Coloring_options coloring;
+  View_options view;
+  bool is_shaded = false;
+  bool has_labels = true;
+  Field_chain_options chain;
+  Common_options common;
+};
+
+/// runs the subcommand.
+int run_compare(const Compare_options& options) {
+  check_output_path(options.output, options.input, {".png"});
+  const Messages messages(options.common.is_quiet);
+  const Thread_limit thread_limit(options.common.threads);
+  const surface_mesh::Field_settings field_settings =
+      resolve_field_settings(options.chain, options.common.threads);
+  Loaded_mesh loaded = load_mesh(options.input, messages);
+  const render::Render_settings settings =
+      resolve_render_settings(options.view, loaded.mesh, options.common.threads);
+  const surface_mesh::Field_values values = run_field_chain(loaded.mesh, options.input, field_settings, messages);
+
+  const auto start = std::chrono::steady_clock::now();
+  render::Scene scene = make_scene(loaded.mesh);
+  std::vector<render::Image> panels;
+  std::vector<std::string> labels{"original", "mean curvature", "maximal curvature", "prominent"};
+  render::Rendering original = render::render(scene, settings);
+  messages.print(describe_rendering(original, settings));
+  panels.push_back(std::move(original.image));
+  render::Render_settings colored = settings;
+  if (!options.is_shaded) colored.lighting = render::Lighting::none;
+  for (const auto& [name, kind] : {std::pair{"mean", Curvature_scalar::mean},
+                                   std::pair{"max", Curvature_scalar::maximal},
+                                   std::pair{"prominent", Curvature_scalar::prominent}}) {
+    const std::vector<double> scalars = curvature_scalars(values, kind);
+    scene.colors = map_colors(scalars, make_mapping(scalars, options.coloring, std::string(name) + " curvature", messages));
+    panels.push_back(render::render(scene, colored).image);
+  }
+  if (!options.has_labels) labels.assign(labels.size(), "");
+  const render::Image sheet = render::make_sheet(panels, labels, std::max(2, settings.height / 160));
+  render::write_png(options.output, sheet);
+  std::ostringstream summary;
+  summary.precision(3);
+  summary << "compare: 4 panels of " << settings.width << "x" << settings.height << " in " << seconds_since(start)
+          << " s; wrote " << options.output << " (" << sheet.width << "x" << sheet.height << ")";
+  messages.print(summary.str());
+  return exit_success;
+}
+
+}  // namespace
+
+Command add_compare_command(CLI::App& app) {
+  auto options = std::make_shared<Compare_options>();
+  CLI::App* command = app.add_subcommand(
+      "compare", "one PNG with the mesh and its mean, maximal and prominent colourings side by side");
+  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
+  command->add_option("-o,--output", options->output, "output .png")->required();
+  add_coloring_options(*command, options->coloring);
+  add_view_options(*command, options->view, "800x800");
+  command->add_flag("--shaded", options->is_shaded, "multiply the colourings by the lighting");
+  command->add_flag("!--no-labels", options->has_labels, "no label row above the panels");
+  add_field_chain_options(*command, options->chain);
+  add_common_options(*command, options->common);
+  return Command{command, [options] { return run_compare(*options); }};
+}
+
+}  // namespace prominent::cli

@@ -1,0 +1,76 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// `prominent curves MESH -o OUT.svg|OUT.ply --type relief|ridge|valley|demarcating`: feature curves as
+// polylines (METHOD.md §3, §8): an SVG drawing in the chosen view with hidden parts removed and stroke width
+// by strength, or a PLY of vertices and edges.
+
+#include "curve_lines.h"
+#include "field_chain.h"
+#include "figures.h"
+
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+namespace prominent::cli {
+
+namespace {
+
+struct Curves_options {
+  std::string input;
+  std::string output;
+  std::string type = "relief";
+  Curve_line_options lines;
+  View_options view;
+  Field_chain_options chain;
+  Common_options common;
+};
+
+/// runs the subcommand.
+int run_curves(const Curves_options& options) {
+  check_output_path(options.output, options.input, {".svg", ".ply"});
+  const Messages messages(options.common.is_quiet);
+  const Thread_limit thread_limit(options.common.threads);
+  const surface_mesh::Field_settings field_settings =
+      resolve_field_settings(options.chain, options.common.threads);
+  Loaded_mesh loaded = load_mesh(options.input, messages);
+  const render::Render_settings settings =
+      resolve_render_settings(options.view, loaded.mesh, options.common.threads);
+  const surface_mesh::Field_values values = run_field_chain(loaded.mesh, options.input, field_settings, messages);
+  const Curve_lines lines = extract_curve_lines(loaded.mesh, values, options.type, options.lines, messages);
+
+  std::string extension = std::filesystem::path(options.output).extension().string();
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  std::ostringstream summary;
+  if (extension == ".svg") {
+    const render::Rendering rendering = render::render(make_scene(loaded.mesh), settings);
+    messages.print(describe_rendering(rendering, settings));
+    const std::size_t written = write_curves_svg(options.output, lines, rendering);
+    summary << "curves: wrote " << written << " visible polylines to " << options.output;
+  } else {
+    write_curves_ply(options.output, lines);
+    summary << "curves: wrote " << lines.polylines.size() << " polylines to " << options.output;
+  }
+  messages.print(summary.str());
+  return exit_success;
+}
+
+}  // namespace
+
+Command add_curves_command(CLI::App& app) {
+  auto options = std::make_shared<Curves_options>();
+  CLI::App* command = app.add_subcommand(
+      "curves", "feature curves (relief edges, ridges, valleys, demarcating curves) as SVG or PLY polylines");
+  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
+  command->add_option("-o,--output", options->output, "output .svg (projected, hidden parts removed) or .ply")
+      ->required();
+  command->add_option("--type", options->type, "relief, ridge, valley or demarcating")
+      ->check(CLI::IsMember(curve_type_names()))
+      ->capture_default_str();
+  add_curve_line_options(*command, options->lines);
+  add_view_options(*command, options->view, "1600x1200");
+  add_field_chain_options(*command, options->chain);
+  add_common_options(*command, options->common);
+  return Command{command, [options] { return run_curves(*options); }};
+}
+
+}  // namespace prominent::cli

@@ -1,0 +1,129 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// `prominent render MESH -o OUT.png`: a headless rendering of a mesh, shaded and optionally coloured by a
+// curvature scalar or a stored vertex property, with the prominent field as glyphs and curves as line work.
+
+#include "curve_lines.h"
+#include "field_chain.h"
+#include "figures.h"
+
+#include <memory>
+#include <optional>
+#include <sstream>
+
+namespace prominent::cli {
+
+namespace {
+
+struct Render_options {
+  std::string input;
+  std::string output;
+  std::string color_by = "auto";
+  Coloring_options coloring;
+  View_options view;
+  bool has_field = false;
+  double glyph_spacing = 14;
+  std::string curves;
+  Curve_line_options curve_lines;
+  Field_chain_options chain;
+  Common_options common;
+};
+
+/// runs the subcommand.
+int run_render(const Render_options& options) {
+  check_output_path(options.output, options.input, {".png"});
+  const Messages messages(options.common.is_quiet);
+  const Thread_limit thread_limit(options.common.threads);
+  const surface_mesh::Field_settings field_settings =
+      resolve_field_settings(options.chain, options.common.threads);
+  Loaded_mesh loaded = load_mesh(options.input, messages);
+  render::Render_settings settings = resolve_render_settings(options.view, loaded.mesh, options.common.threads);
+  const std::size_t n = loaded.mesh.number_of_vertices();
+
+  std::optional<surface_mesh::Field_values> field;
+  const auto field_values = [&]() -> const surface_mesh::Field_values& {
+    if (!field) field = run_field_chain(loaded.mesh, options.input, field_settings, messages);
+    return *field;
+  };
+
+  std::vector<Rgb> colors;
+  const auto& scalar_names = curvature_scalar_names();
+  if (options.color_by == "auto" || options.color_by == "colors") {
+    if (!loaded.attributes.colors.empty()) {
+      colors = loaded.attributes.colors;
+      messages.print("colours: the input's red green blue");
+    } else if (options.color_by == "colors") {
+      throw std::runtime_error(options.input + ": has no vertex colours (red green blue)");
+    }
+  } else if (scalar_names.count(options.color_by)) {
+    const std::vector<double> scalars = curvature_scalars(field_values(), scalar_names.at(options.color_by));
+    colors = map_colors(scalars, make_mapping(scalars, options.coloring, options.color_by + " curvature", messages));
+  } else if (options.color_by != "none") {
+    const io::Vertex_table::Column* column = loaded.attributes.find(options.color_by);
+    if (!column || column->values.size() != n) {
+      std::string names;
+      for (const auto& c : loaded.attributes.columns) names += (names.empty() ? "" : ", ") + c.name;
+      throw Usage_error("--color-by " + options.color_by +
+                        ": not prominent, mean, max, max-signed, colors or none, nor a vertex property of " +
+                        options.input + (names.empty() ? " (it has none)" : " (it has " + names + ")"));
+    }
+    const std::vector<double> scalars(column->values.begin(), column->values.end());
+    colors = map_colors(scalars, make_mapping(scalars, options.coloring, options.color_by, messages));
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  render::Scene scene = make_scene(loaded.mesh, std::move(colors));
+  render::Rendering rendering = render::render(scene, settings);
+  if (options.has_field) {
+    std::vector<surface_mesh::Kernel::Vector_3> directions = stored_directions(loaded.attributes, n);
+    if (directions.empty())
+      directions = field_values().prominent_directions;
+    else
+      messages.print("field: the input's prominent_x, prominent_y, prominent_z");
+    const auto glyphs = field_glyphs(rendering, loaded.mesh, directions, options.glyph_spacing);
+    render::draw_segments(rendering, glyphs);
+    messages.print("field glyphs: " + std::to_string(glyphs.size()));
+  }
+  if (!options.curves.empty()) {
+    const Curve_lines lines = extract_curve_lines(loaded.mesh, field_values(), options.curves,
+                                                  options.curve_lines, messages);
+    render::draw_segments(rendering, curve_segments(lines, rendering.camera, settings));
+  }
+  const double seconds = seconds_since(start);
+  render::write_png(options.output, rendering.image);
+  messages.print(describe_rendering(rendering, settings));
+  std::ostringstream summary;
+  summary.precision(3);
+  summary << "render: " << n << " vertices, " << rendering.covered_pixels << " pixels covered, in " << seconds
+          << " s; wrote " << options.output;
+  messages.print(summary.str());
+  return exit_success;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+  auto options = std::make_shared<Render_options>();
+  CLI::App* command = app.add_subcommand("render", "render a mesh to a PNG image, without a GPU or display");
+  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
+  command->add_option("-o,--output", options->output, "output .png")->required();
+  command
+      ->add_option("--color-by", options->color_by,
+                   "prominent, mean, max, max-signed (curvature colourings), a float vertex property of a PLY "
+                   "input, colors (its red green blue), none, or auto (colors if present, else none)")
+      ->capture_default_str();
+  add_coloring_options(*command, options->coloring);
+  add_view_options(*command, options->view, "1600x1200");
+  command->add_flag("--field", options->has_field,
+                    "draw the prominent field as short red lines (stored prominent_x/y/z if present)");
+  command->add_option("--glyph-spacing", options->glyph_spacing, "pixels between field glyphs")
+      ->check(CLI::Range(3.0, 1000.0))
+      ->capture_default_str();
+  command->add_option("--curves", options->curves, "overlay curves: relief, ridge, valley or demarcating")
+      ->check(CLI::IsMember(curve_type_names()));
+  add_curve_line_options(*command, options->curve_lines);
+  add_field_chain_options(*command, options->chain);
+  add_common_options(*command, options->common);
+  return Command{command, [options] { return run_render(*options); }};
+}
+
+}  // namespace prominent::cli

@@ -1,0 +1,267 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// The prominent field chain as the subcommands run it: options, messages and output columns.
+
+#include "field_chain.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace prominent::cli {
+
+namespace {
+
+const std::map<std::string, Field_representation> representation_names{
+    {"line", Field_representation::line}, {"vector", Field_representation::vector}};
+const std::map<std::string, Field_solver> solver_names{{"cg", Field_solver::conjugate_gradient},
+                                                       {"direct", Field_solver::direct}};
+
+}  // namespace
+
+// NaN and infinities slip through CLI11's own range checks, hence this validator.
+CLI::Validator finite_number_in(double low, double high) {
+  std::ostringstream text;
+  text << "[" << low << ", ";
+  if (std::isinf(high))
+    text << "inf)";
+  else
+    text << high << "]";
+  const std::string range = text.str();
+  return CLI::Validator(
+      [low, high, range](std::string& text) -> std::string {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value < low || value > high)
+          return "expected a finite number in " + range + ", got '" + text + "'";
+        return {};
+      },
+      "NUMBER in " + range, "finite number");
+}
+
+namespace {
+
+/// returns the name of `value` in `names`.
+template <typename Value>
+std::string name_of(const std::map<std::string, Value>& names, Value value) {
+  for (const auto& [name, v] : names)
+    if (v == value) return name;
+  return "?";
+}
+
+/// returns `length` as the command line writes it: "6l" or "0.25".
+std::string length_text(const Length& length) {
+  std::ostringstream out;
+  out << length.value << (length.is_relative ? "l" : "");
+  return out.str();
+}
+
+/// returns `count` as a percentage of `total`, e.g. "12.5%".
+std::string percent(std::size_t count, std::size_t total) {
+  std::ostringstream out;
+  out.precision(3);
+  out << (total > 0 ? 100. * double(count) / double(total) : 0.) << "%";
+  return out.str();
+}
+
+/// returns the output columns, exactly the documented properties of `prominent field`, in their order.
+}  // namespace
+
+io::Vertex_table make_field_table(const surface_mesh::Field_values& values) {
+  const std::size_t n = values.differential_quantities.size();
+  io::Vertex_table table;
+  auto add = [&](const std::string& name, const auto& value_of) {
+    std::vector<float> column(n);
+    for (std::size_t v = 0; v < n; ++v) column[v] = static_cast<float>(value_of(v));
+    table.add(name, std::move(column));
+  };
+  auto add_vector = [&](const std::string& prefix,
+                        const std::vector<surface_mesh::Kernel::Vector_3>& vectors) {
+    add(prefix + "x", [&](std::size_t v) { return vectors[v].x(); });
+    add(prefix + "y", [&](std::size_t v) { return vectors[v].y(); });
+    add(prefix + "z", [&](std::size_t v) { return vectors[v].z(); });
+  };
+  const auto& dq = values.differential_quantities;
+  add("nx", [&](std::size_t v) { return dq[v].normal.x(); });
+  add("ny", [&](std::size_t v) { return dq[v].normal.y(); });
+  add("nz", [&](std::size_t v) { return dq[v].normal.z(); });
+  add("k1", [&](std::size_t v) { return dq[v].k1; });
+  add("k2", [&](std::size_t v) { return dq[v].k2; });
+  add("t1_x", [&](std::size_t v) { return dq[v].t1.x(); });
+  add("t1_y", [&](std::size_t v) { return dq[v].t1.y(); });
+  add("t1_z", [&](std::size_t v) { return dq[v].t1.z(); });
+  add_vector("base_n", values.base_normals);
+  add_vector("relief_", values.relief_directions);
+  add("relief_residual", [&](std::size_t v) { return values.relief_residuals[v]; });
+  add("alpha", [&](std::size_t v) { return values.alphas[v]; });
+  add("beta", [&](std::size_t v) { return values.betas[v]; });
+  add_vector("prominent_", values.prominent_directions);
+  add("prominent_curvature", [&](std::size_t v) { return values.prominent_curvatures[v]; });
+  return table;
+}
+
+namespace {
+
+/// prints the resolved parameters of the chain.
+void print_parameters(const Messages& messages, const surface_mesh::Field_settings& settings,
+                      const Prominent_field_result& result) {
+  const double l = result.median_edge_length;
+  std::ostringstream line;
+  line.precision(6);
+  line << "median edge length l = " << l;
+  messages.print(line.str());
+  messages.print("jets: degree " + std::to_string(result.differential_quantities.jet_degree) + ", " +
+                 std::to_string(result.differential_quantities.neighborhood_rings) + " rings");
+  messages.print("base scale sigma_b = " + describe_length(settings.base_scale, l));
+  messages.print("fit radius R = " + describe_length(settings.fit_radius, l));
+  line.str("");
+  line << "curvature threshold c_kappa / l = " << result.curvature_threshold << " (c_kappa "
+       << settings.curvature_threshold << ")";
+  messages.print(line.str());
+  if (settings.literal_edge_threshold > 0) {
+    line.str("");
+    line << "step test: absolute residual below theta / l = " << settings.literal_edge_threshold / l
+         << " (theta " << settings.literal_edge_threshold << ", the paper's literal test)";
+    messages.print(line.str());
+  } else {
+    line.str("");
+    line << "step test: relative residual below " << result.residual_threshold;
+    messages.print(line.str());
+  }
+  messages.print("  and step strength above " + describe_length(settings.strength_threshold, l));
+  line.str("");
+  line << "field: " << name_of(representation_names, settings.representation)
+       << (settings.representation == Field_representation::line ? " field (doubled angle)"
+                                                                 : " field (single angle)")
+       << ", solver " << name_of(solver_names, settings.solver) << ", ";
+  if (settings.constraint_weight > 0)
+    line << "soft constraints, weight " << settings.constraint_weight;
+  else
+    line << "hard constraints";
+  messages.print(line.str());
+}
+
+/// prints what the chain did: the branches of Eq. 2 and Eq. 4, the solve, and what went wrong where.
+void print_summary(const Messages& messages, const Prominent_field_result& result) {
+  const std::size_t n = result.number_of_vertices;
+  const auto& a = result.alpha_branches;
+  const auto& b = result.beta_branches;
+  messages.print("Eq. 2 (alpha): low curvature " + percent(a[0], n) + ", ratio |k| < 2 " + percent(a[1], n) +
+                 ", ratio |k| > 4 " + percent(a[2], n) + ", blend " + percent(a[3], n));
+  messages.print("Eq. 4 (beta): beta = 1 on " + percent(n - b[0], n) + " (ridge or valley " +
+                 percent(b[1], n) + ", step edge " + percent(b[2], n) + ", both " + percent(b[3], n) + ")");
+  const Smooth_field_result& field = result.field;
+  std::ostringstream line;
+  line.precision(3);
+  line << "field solve: " << (field.is_solved ? "converged" : "FAILED") << ", relative residual "
+       << field.relative_residual << ", " << field.iterations << " iterations, "
+       << field.number_of_constrained << " constrained and " << field.number_of_free << " free vertices";
+  messages.print(line.str());
+
+  std::vector<std::string> warnings;
+  auto warn = [&](std::size_t count, const std::string& what) {
+    if (count > 0) warnings.push_back(std::to_string(count) + " " + what);
+  };
+  const auto& dq = result.differential_quantities;
+  warn(dq.number_of_fallbacks, "vertices without a jet fit (1-ring normal, zero curvature)");
+  warn(dq.number_of_ill_conditioned, "ill-conditioned jet fits");
+  warn(result.base_normals.number_of_degenerate, "vertices whose base normal is their vertex normal");
+  warn(result.relief_directions.number_of_failures, "vertices without a height image fit");
+  warn(result.relief_directions.number_of_projected,
+       "vertices at ~90 degrees from their base (relief direction projected)");
+  warn(field.number_of_unconstrained_components,
+       "connected components without any feature (field pulled towards r)");
+  warn(field.number_of_vanishing, "free vertices where the field vanishes (r kept)");
+  warn(field.number_of_degenerate_corners, "degenerate triangle corners (cotangent dropped)");
+  for (const std::string& warning : warnings) messages.print("  warning: " + warning);
+}
+
+}  // namespace
+
+void add_field_chain_options(CLI::App& command, Field_chain_options& options) {
+  command.add_option("--rings", options.settings.rings, "k-ring neighbourhood of the jet fit")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  command.add_option("--degree", options.settings.degree, "degree of the fitted jet")
+      ->check(CLI::Range(2, 4))
+      ->capture_default_str();
+  command.add_option("--base-scale", options.base_scale,
+                   "Gaussian scale sigma_b of the base normals: a length, or a multiple of the median edge "
+                   "length (6l)")
+      ->check(length_validator())
+      ->default_str(length_text(options.settings.base_scale));
+  command.add_option("--fit-radius", options.fit_radius,
+                   "radius R of the local height image and step-edge fit: a length or a multiple of l")
+      ->check(length_validator())
+      ->default_str(length_text(options.settings.fit_radius));
+  command.add_option("--curvature-threshold", options.settings.curvature_threshold,
+                   "c_kappa: principal curvatures below c_kappa / l count as flat (Eq. 2, 4)")
+      ->check(finite_number_in(0, unbounded))
+      ->capture_default_str();
+  command.add_option("--residual-threshold", options.settings.residual_threshold,
+                   "the step-edge test passes below this relative residual, in [0, 1] (Eq. 4)")
+      ->check(finite_number_in(0, 1))
+      ->capture_default_str();
+  command.add_option(
+          "--strength-threshold", options.strength_threshold,
+          "the step-edge test also needs a step strength (height variation of the fitted step) above "
+          "this: a length or a multiple of l")
+      ->check(length_validator())
+      ->default_str(length_text(options.settings.strength_threshold));
+  command.add_option("--literal-edge-threshold", options.settings.literal_edge_threshold,
+                   "the paper's step test instead: absolute residual below theta / l with theta this value "
+                   "(0: off)")
+      ->check(finite_number_in(0, unbounded))
+      ->capture_default_str();
+  command.add_option("--constraint-weight", options.settings.constraint_weight,
+                   "0: features keep their direction exactly; > 0: soft constraints of this weight")
+      ->check(finite_number_in(0, unbounded))
+      ->capture_default_str();
+  command.add_option("--representation", options.representation,
+                   "line: doubled-angle line field; vector: the paper's single-angle field")
+      ->check(CLI::IsMember(representation_names))
+      ->default_str(name_of(representation_names, options.settings.representation));
+  command.add_option("--solver", options.solver,
+                   "cg: multigrid-preconditioned conjugate gradient; direct: sparse LDLT factorisation")
+      ->check(CLI::IsMember(solver_names))
+      ->default_str(name_of(solver_names, options.settings.solver));
+}
+
+surface_mesh::Field_settings resolve_field_settings(const Field_chain_options& options, int threads) {
+  surface_mesh::Field_settings settings = options.settings;
+  if (!options.base_scale.empty()) settings.base_scale = parse_length(options.base_scale);
+  if (!options.fit_radius.empty()) settings.fit_radius = parse_length(options.fit_radius);
+  if (!options.strength_threshold.empty())
+    settings.strength_threshold = parse_length(options.strength_threshold);
+  if (!options.representation.empty())
+    settings.representation = representation_names.at(options.representation);
+  if (!options.solver.empty()) settings.solver = solver_names.at(options.solver);
+  settings.threads = threads;
+  return settings;
+}
+
+surface_mesh::Field_values run_field_chain(const io::Mesh& mesh, const std::string& input,
+                                           const surface_mesh::Field_settings& settings,
+                                           const Messages& messages) {
+  surface_mesh::Field_values values;
+  {
+    Progress progress("field", messages.shows_progress());
+    surface_mesh::Field_settings with_progress = settings;
+    with_progress.progress = [&progress](double fraction) { progress.update(fraction); };
+    values = surface_mesh::compute_field(mesh, with_progress);
+  }
+  const Prominent_field_result& result = values.result;
+  if (values.prominent_directions.size() != mesh.number_of_vertices())
+    throw std::runtime_error("the field has " + std::to_string(values.prominent_directions.size()) +
+                             " values for " + std::to_string(mesh.number_of_vertices()) + " vertices");
+  print_parameters(messages, settings, result);
+  print_summary(messages, result);
+  if (!result.is_solved) {
+    std::ostringstream error;
+    error.precision(3);
+    error << input << ": the field solve failed (relative residual " << result.field.relative_residual
+          << " after " << result.field.iterations << " iterations)";
+    if (settings.solver == Field_solver::conjugate_gradient) error << "; try --solver direct";
+    throw std::runtime_error(error.str());
+  }
+  return values;
+}
+
+}  // namespace prominent::cli

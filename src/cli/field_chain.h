@@ -1,0 +1,47 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_SRC_CLI_FIELD_CHAIN_H
+#define PROMINENT_SRC_CLI_FIELD_CHAIN_H
+
+// What the subcommands that run the prominent field chain share (field, color, render, compare, curves):
+// its options, the messages it prints, and the PLY columns `prominent field` writes.
+
+#include "common.h"
+
+#include <prominent/surface_mesh/compute_field.h>
+
+#include <limits>
+#include <map>
+#include <string>
+
+namespace prominent::cli {
+
+/// The field chain's options as given on the command line; lengths and names are resolved by
+/// `resolve_field_settings`.
+struct Field_chain_options {
+  surface_mesh::Field_settings settings;  ///< the library's defaults, overridden by the options
+  std::string base_scale, fit_radius, strength_threshold;
+  std::string representation, solver;
+};
+
+/// adds the options of the field chain (--rings ... --solver) to `command`.
+void add_field_chain_options(CLI::App& command, Field_chain_options& options);
+
+/// returns the settings of `options` with `threads`; throws `Usage_error` for a bad length.
+surface_mesh::Field_settings resolve_field_settings(const Field_chain_options& options, int threads);
+
+/// runs the chain on `mesh` (read from `input`), printing its parameters, what it did and a progress
+/// indicator; throws `std::runtime_error` when the solve failed.
+surface_mesh::Field_values run_field_chain(const io::Mesh& mesh, const std::string& input,
+                                           const surface_mesh::Field_settings& settings,
+                                           const Messages& messages);
+
+/// returns the columns `prominent field` writes, in their documented order.
+io::Vertex_table make_field_table(const surface_mesh::Field_values& values);
+
+/// returns a CLI11 validator accepting a finite number in [low, high].
+CLI::Validator finite_number_in(double low, double high);
+inline constexpr double unbounded = std::numeric_limits<double>::infinity();
+
+}  // namespace prominent::cli
+
+#endif  // PROMINENT_SRC_CLI_FIELD_CHAIN_H

@@ -1,0 +1,79 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_SRC_CLI_FIGURES_H
+#define PROMINENT_SRC_CLI_FIGURES_H
+
+// What the colouring and picture subcommands share (color, render, compare, curves): the colouring
+// options and scalars, the view options, scenes built from meshes, and field glyphs.
+
+#include "common.h"
+
+#include <prominent/compute_coloring.h>
+#include <prominent/render/render.h>
+#include <prominent/surface_mesh/compute_field.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace prominent::cli {
+
+/// The curvature scalars by their command-line names: prominent, mean, max, max-signed.
+const std::map<std::string, Curvature_scalar>& curvature_scalar_names();
+/// returns the PLY column of a curvature scalar: prominent_curvature, mean_curvature, ...
+std::string scalar_column_name(Curvature_scalar kind);
+/// returns a curvature scalar of every vertex.
+std::vector<double> curvature_scalars(const surface_mesh::Field_values& values, Curvature_scalar kind);
+
+/// How scalars become colours, as given on the command line.
+struct Coloring_options {
+  double lambda = 0;  ///< 0: chosen from the data
+  std::string transfer = "arctan";
+  std::string colormap = "grey";
+};
+/// adds --lambda, --transfer and --colormap.
+void add_coloring_options(CLI::App& command, Coloring_options& options);
+/// returns the mapping of `values` with `options`, printing the transfer and lambda (and how it was chosen).
+Color_mapping make_mapping(const std::vector<double>& values, const Coloring_options& options,
+                           const std::string& what, const Messages& messages);
+/// returns the colour of every value.
+std::vector<Rgb> map_colors(const std::vector<double>& values, const Color_mapping& mapping);
+
+/// The camera and image options, as given on the command line.
+struct View_options {
+  std::string view = "auto";  ///< a preset, or auto: looking against the mesh's mean normal
+  double azimuth = 0, elevation = 0;
+  bool has_azimuth = false, has_elevation = false;
+  bool is_perspective = false;
+  double field_of_view = 30;
+  std::string size = "1600x1200";
+  double pixels_per_unit = 0;
+  bool is_transparent = false, has_scale_bar = false;
+  std::string unit;
+  std::string lighting = "headlight";
+};
+/// adds --view, --azimuth, --elevation, --perspective, --fov, --size, --scale, --transparent,
+/// --scale-bar, --unit and --lighting, with `default_size` as the size's default.
+void add_view_options(CLI::App& command, View_options& options, const std::string& default_size);
+/// returns the render settings of `options` for `mesh`; throws `Usage_error` for a bad size.
+render::Render_settings resolve_render_settings(const View_options& options, const io::Mesh& mesh,
+                                                int threads);
+/// returns "front view (azimuth 0, elevation 0), orthographic, 1600x1200, 123.4 pixels per unit".
+std::string describe_rendering(const render::Rendering& rendering, const render::Render_settings& settings);
+
+/// returns the triangles of `mesh` as a scene (vertex i = vertex index i), with `colors` if not empty.
+render::Scene make_scene(const io::Mesh& mesh, std::vector<Rgb> colors = {});
+
+/// returns field glyphs: at most one visible vertex per square cell of `spacing` pixels (the one nearest
+/// the cell's centre), a segment along its direction 0.8 `spacing` pixels long (in the view plane).
+std::vector<render::Segment> field_glyphs(const render::Rendering& rendering, const io::Mesh& mesh,
+                                          const std::vector<surface_mesh::Kernel::Vector_3>& directions,
+                                          double spacing);
+
+/// returns the prominent directions stored in `attributes` (prominent_x, _y, _z, as `prominent field`
+/// writes them), or an empty vector.
+std::vector<surface_mesh::Kernel::Vector_3> stored_directions(const io::Vertex_table& attributes,
+                                                              std::size_t vertices);
+
+}  // namespace prominent::cli
+
+#endif  // PROMINENT_SRC_CLI_FIGURES_H
