@@ -20,7 +20,8 @@ const render::Scene& relief_scene(std::size_t vertices) {
   static std::map<std::size_t, render::Scene> scenes;
   auto it = scenes.find(vertices);
   if (it != scenes.end()) return it->second;
-  const auto relief = prominent::synthetic::generate_preset_relief("plane_rosette_letters", vertices, 0.15, false, 1);
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("plane_rosette_letters", vertices, 0.15, false, 1);
   render::Scene scene;
   for (const auto& p : relief.input_positions) {
     scene.positions.push_back({p.x(), p.y(), p.z()});

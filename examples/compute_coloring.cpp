@@ -45,12 +45,13 @@ int main(int argc, char* argv[]) {
   }
   // lambda from this mesh; reuse `mapping` to colour other meshes of a batch alike.
   const std::vector<double> values(curvature.begin(), curvature.end());
-  const prominent::Color_mapping mapping =
-      prominent::Color_mapping::arctan(prominent::arctan_lambda_from_data(values), prominent::Color_map_name::grey);
+  const prominent::Color_mapping mapping = prominent::Color_mapping::arctan(
+      prominent::arctan_lambda_from_data(values), prominent::Color_map_name::grey);
   auto colors = mesh.add_property_map<Vertex, CGAL::IO::Color>("v:color").first;
   const prominent::Coloring_result coloring = prominent::compute_coloring(mesh, curvature, colors, mapping);
-  std::cout << "lambda " << mapping.lambda() << "; kappa(s) from " << coloring.minimum << " to " << coloring.maximum
-            << ", grey from " << coloring.lowest_value << " to " << coloring.highest_value << "\n";
+  std::cout << "lambda " << mapping.lambda() << "; kappa(s) from " << coloring.minimum << " to "
+            << coloring.maximum << ", grey from " << coloring.lowest_value << " to " << coloring.highest_value
+            << "\n";
   if (argc > 2 && !CGAL::IO::write_polygon_mesh(argv[2], mesh, CGAL::parameters::vertex_color_map(colors))) {
     std::cerr << "Cannot write " << argv[2] << std::endl;
     return EXIT_FAILURE;

@@ -26,7 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct Cli_run {
   int exit_code = -1;
   std::string err;
 };
@@ -46,20 +46,22 @@ std::string read_file(const std::string& path) {
 class Step_directory {
  public:
   Step_directory() {
-    path_ = fs::temp_directory_path() / ("prominent_cli_color_test_" + std::to_string(std::random_device{}()));
+    path_ =
+        fs::temp_directory_path() / ("prominent_cli_color_test_" + std::to_string(std::random_device{}()));
     fs::create_directories(path_);
     const auto mesh = prominent::test::build_mesh<prominent::io::Mesh>(prominent::test::make_patch(
-        [](double u, double v) { return Eigen::Vector3d(u, v, 2 * 0.5 * (1 - std::tanh(u / 1.5))); }, -15, 15, -15,
-        15, 30));
+        [](double u, double v) { return Eigen::Vector3d(u, v, 2 * 0.5 * (1 - std::tanh(u / 1.5))); }, -15, 15,
+        -15, 15, 30));
     prominent::io::write_mesh(file("step.ply"), mesh);
   }
   ~Step_directory() { fs::remove_all(path_); }
   std::string file(const std::string& name) const { return (path_ / name).string(); }
-  Run run(const std::string& arguments) const {
+  Cli_run run(const std::string& arguments) const {
     const std::string err = file("stderr.txt");
-    const std::string command = quote(PROMINENT_CLI_PATH) + " " + arguments + " >/dev/null 2>" + quote(err) + " </dev/null";
+    const std::string command =
+        quote(PROMINENT_CLI_PATH) + " " + arguments + " >/dev/null 2>" + quote(err) + " </dev/null";
     const int status = std::system(command.c_str());
-    Run result;
+    Cli_run result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     result.err = read_file(err);
     fs::remove(err);
@@ -79,9 +81,11 @@ std::size_t count(const std::string& text, const std::string& needle) {
 
 TEST(CliColor, WritesColorsTheScalarAndTheFieldColumns) {
   const Step_directory d;
-  for (const std::string method : {"prominent", "mean", "max"}) {
+  for (const char* const name : {"prominent", "mean", "max"}) {
+    const std::string method = name;
     const std::string out = d.file("colored_" + method + ".ply");
-    const Run run = d.run("color " + quote(d.file("step.ply")) + " -o " + quote(out) + " --method " + method);
+    const Cli_run run =
+        d.run("color " + quote(d.file("step.ply")) + " -o " + quote(out) + " --method " + method);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_NE(run.err.find("lambda = "), std::string::npos) << run.err;
     prominent::io::Mesh mesh;
@@ -89,13 +93,16 @@ TEST(CliColor, WritesColorsTheScalarAndTheFieldColumns) {
     prominent::io::read_mesh(out, mesh, &table);
     ASSERT_EQ(table.colors.size(), mesh.number_of_vertices());
     const std::string column = method == "max" ? "maximal_curvature" : method + "_curvature";
-    for (const std::string name : {column, std::string("prominent_x"), std::string("k1"), std::string("beta")})
+    for (const std::string& name :
+         {column, std::string("prominent_x"), std::string("k1"), std::string("beta")})
       EXPECT_NE(table.find(name), nullptr) << method << ": " << name;
     // Grey levels increase with the scalar.
     const auto& scalar = table.find(column)->values;
     for (std::size_t a = 0; a < scalar.size(); a += 37)
       for (std::size_t b = 0; b < scalar.size(); b += 41)
-        if (scalar[a] < scalar[b]) EXPECT_LE(table.colors[a][0], table.colors[b][0]) << method;
+        if (scalar[a] < scalar[b]) {
+          EXPECT_LE(table.colors[a][0], table.colors[b][0]) << method;
+        }
     std::set<int> greys;
     for (const auto& c : table.colors) greys.insert(c[0]);
     EXPECT_GT(greys.size(), 20u) << method;
@@ -107,10 +114,11 @@ TEST(CliColor, RenderAndCompareWritePngsOfTheRequestedSize) {
   const std::string colored = d.file("colored.ply");
   ASSERT_EQ(d.run("color " + quote(d.file("step.ply")) + " -o " + quote(colored)).exit_code, 0);
   const std::string png = d.file("render.png");
-  const Run render = d.run("render " + quote(colored) + " -o " + quote(png) +
-                           " --color-by prominent_curvature --size 320x240 --field --scale-bar --view front");
-  ASSERT_EQ(render.exit_code, 0) << render.err;
-  EXPECT_NE(render.err.find("field: the input's prominent_x"), std::string::npos) << render.err;
+  const Cli_run rendered =
+      d.run("render " + quote(colored) + " -o " + quote(png) +
+            " --color-by prominent_curvature --size 320x240 --field --scale-bar --view front");
+  ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
+  EXPECT_NE(rendered.err.find("field: the input's prominent_x"), std::string::npos) << rendered.err;
   const prominent::render::Image image = prominent::render::read_png(png);
   EXPECT_EQ(image.width, 320);
   EXPECT_EQ(image.height, 240);
@@ -123,7 +131,8 @@ TEST(CliColor, RenderAndCompareWritePngsOfTheRequestedSize) {
   EXPECT_GT(red, 200u) << "field glyphs drawn";
 
   const std::string sheet = d.file("sheet.png");
-  const Run compare = d.run("compare " + quote(d.file("step.ply")) + " -o " + quote(sheet) + " --size 200x150");
+  const Cli_run compare =
+      d.run("compare " + quote(d.file("step.ply")) + " -o " + quote(sheet) + " --size 200x150");
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
   const prominent::render::Image s = prominent::render::read_png(sheet);
   EXPECT_EQ(s.width, 8 + 4 * (200 + 8));
@@ -133,7 +142,8 @@ TEST(CliColor, RenderAndCompareWritePngsOfTheRequestedSize) {
 TEST(CliColor, CurvesSvgHoldsTheOneReliefEdge) {
   const Step_directory d;
   const std::string svg = d.file("edges.svg");
-  const Run run = d.run("curves " + quote(d.file("step.ply")) + " -o " + quote(svg) + " --type relief --view front");
+  const Cli_run run =
+      d.run("curves " + quote(d.file("step.ply")) + " -o " + quote(svg) + " --type relief --view front");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string text = read_file(svg);
   EXPECT_EQ(text.rfind("<?xml", 0), 0u);
@@ -145,7 +155,8 @@ TEST(CliColor, CurvesSvgHoldsTheOneReliefEdge) {
   const std::regex point(R"((-?[0-9.e+-]+),(-?[0-9.e+-]+))");
   std::size_t points = 0;
   const std::string polyline = text.substr(text.find("points=\""));
-  for (auto it = std::sregex_iterator(polyline.begin(), polyline.end(), point); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(polyline.begin(), polyline.end(), point); it != std::sregex_iterator();
+       ++it) {
     const double x = std::stod((*it)[1]), y = std::stod((*it)[2]);
     EXPECT_TRUE(x >= 0 && x <= 1600 && y >= 0 && y <= 1200) << x << "," << y;
     ++points;
@@ -153,7 +164,8 @@ TEST(CliColor, CurvesSvgHoldsTheOneReliefEdge) {
   EXPECT_GT(points, 20u);
 
   const std::string ply = d.file("edges.ply");
-  ASSERT_EQ(d.run("curves " + quote(d.file("step.ply")) + " -o " + quote(ply) + " --type relief").exit_code, 0);
+  ASSERT_EQ(d.run("curves " + quote(d.file("step.ply")) + " -o " + quote(ply) + " --type relief").exit_code,
+            0);
   const std::string header = read_file(ply).substr(0, 300);
   EXPECT_NE(header.find("element edge "), std::string::npos) << header;
   EXPECT_NE(header.find("property float strength"), std::string::npos) << header;
@@ -163,14 +175,16 @@ TEST(CliColor, BadArgumentsExitTwoWithoutOutput) {
   const Step_directory d;
   const std::string input = quote(d.file("step.ply"));
   const std::string png = d.file("bad.png");
-  for (const std::string arguments :
-       {"render " + input + " -o " + quote(png) + " --size 12x", "render " + input + " -o " + quote(png) + " --size 0x100",
+  for (const std::string& arguments :
+       {"render " + input + " -o " + quote(png) + " --size 12x",
+        "render " + input + " -o " + quote(png) + " --size 0x100",
         "render " + input + " -o " + quote(png) + " --color-by curvyness",
-        "render " + input + " -o " + quote(png) + " --view sideways", "render " + input + " -o " + quote(d.file("bad.ply")),
-        "color " + input + " -o " + input, "color " + input + " -o " + quote(d.file("bad.ply")) + " --method median",
+        "render " + input + " -o " + quote(png) + " --view sideways",
+        "render " + input + " -o " + quote(d.file("bad.ply")), "color " + input + " -o " + input,
+        "color " + input + " -o " + quote(d.file("bad.ply")) + " --method median",
         "curves " + input + " -o " + quote(d.file("bad.txt")),
         "compare " + input + " -o " + quote(png) + " --colormap rainbow"}) {
-    const Run run = d.run(arguments);
+    const Cli_run run = d.run(arguments);
     EXPECT_EQ(run.exit_code, 2) << arguments << "\n" << run.err;
     EXPECT_FALSE(fs::exists(png)) << arguments;
     EXPECT_FALSE(fs::exists(d.file("bad.ply"))) << arguments;

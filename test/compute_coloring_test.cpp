@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of compute_coloring.h: the transfer and the colour maps' ends, constant input, the data-chosen
-// lambda's scale invariance, the curvature scalars of a known jet, and the colours written on two mesh models.
+// lambda's scale invariance, the curvature scalars of a known jet, and the colours written on two mesh
+// models.
 
 #include <prominent/compute_coloring.h>
 
@@ -23,7 +24,9 @@ using prominent::Rgb;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 /// returns the Oklab-free stand-in for lightness used to check monotonicity: Rec. 709 luma.
-double luma(const Rgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+double luma(const Rgb& c) {
+  return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+}
 
 std::vector<double> spread_values() {
   std::vector<double> values;
@@ -81,8 +84,7 @@ TEST(ComputeColoring, DataChosenLambdaIsScaleInvariant) {
     std::vector<double> scaled;
     for (double x : values) scaled.push_back(x / s);
     const double lambda = prominent::arctan_lambda_from_data(scaled);
-    EXPECT_NEAR(lambda * prominent::internal::absolute_percentile(scaled, 0.95),
-                std::tan(0.45 * M_PI), 1e-9);
+    EXPECT_NEAR(lambda * prominent::internal::absolute_percentile(scaled, 0.95), std::tan(0.45 * M_PI), 1e-9);
     const Color_mapping m = Color_mapping::arctan(lambda);
     const Color_mapping linear = prominent::linear_mapping_from_data(scaled);
     const Color_mapping linear_reference = prominent::linear_mapping_from_data(values);
@@ -103,7 +105,9 @@ TEST(ComputeColoring, ConstantInputGivesOneColor) {
       EXPECT_EQ(m.color(x), m.color(c));
       EXPECT_EQ(l.color(x), l.color(c));
     }
-    if (c == 0) EXPECT_EQ(m.color(c), (Rgb{128, 128, 128})) << "zero is the middle grey";
+    if (c == 0) {
+      EXPECT_EQ(m.color(c), (Rgb{128, 128, 128})) << "zero is the middle grey";
+    }
   }
 }
 
@@ -123,8 +127,10 @@ TEST(ComputeColoring, CurvatureScalarsOfAKnownJet) {
   const double c = std::cos(0.3), s = std::sin(0.3);
   const Kernel::Vector_3 direction(c, s, 0);
   using prominent::Curvature_scalar;
-  EXPECT_NEAR(prominent::curvature_scalar(dq, Curvature_scalar::prominent, direction), -3 * c * c + s * s, 1e-15);
-  EXPECT_NEAR(prominent::curvature_scalar(dq, Curvature_scalar::prominent, -direction), -3 * c * c + s * s, 1e-15)
+  EXPECT_NEAR(prominent::curvature_scalar(dq, Curvature_scalar::prominent, direction), -3 * c * c + s * s,
+              1e-15);
+  EXPECT_NEAR(prominent::curvature_scalar(dq, Curvature_scalar::prominent, -direction), -3 * c * c + s * s,
+              1e-15)
       << "a line field: s and -s give the same";
   EXPECT_EQ(prominent::curvature_scalar(dq, Curvature_scalar::mean, direction), -1);
   EXPECT_EQ(prominent::curvature_scalar(dq, Curvature_scalar::maximal, direction), -3);

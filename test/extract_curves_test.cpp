@@ -21,9 +21,9 @@ using Point = Mesh::Point;
 using Polylines = std::vector<prominent::Feature_polyline<Point>>;
 
 Mesh make_grid(double half_size, int cells, const std::function<double(double, double)>& height) {
-  return prominent::test::build_mesh<Mesh>(prominent::test::make_patch(
-      [&](double u, double v) { return Eigen::Vector3d(u, v, height(u, v)); }, -half_size, half_size, -half_size,
-      half_size, cells));
+  return prominent::test::build_mesh<Mesh>(
+      prominent::test::make_patch([&](double u, double v) { return Eigen::Vector3d(u, v, height(u, v)); },
+                                  -half_size, half_size, -half_size, half_size, cells));
 }
 
 /// returns samples of `value(point)` and `strength(point)` at the corners of a face.
@@ -45,7 +45,9 @@ TEST(ExtractCurves, LinearScalarGivesOneExactOpenLine) {
   const Mesh mesh = make_grid(1, 20, [](double, double) { return 0.0; });
   Polylines lines;
   const auto result = prominent::extract_zero_crossing_curves(
-      mesh, mesh.points(), samples_of(mesh, [](const Point& p) { return p.x() - 0.3; }, [](const Point&) { return 1.0; }),
+      mesh, mesh.points(),
+      samples_of(
+          mesh, [](const Point& p) { return p.x() - 0.3; }, [](const Point&) { return 1.0; }),
       0.5, lines);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_FALSE(lines[0].is_closed);
@@ -63,17 +65,18 @@ TEST(ExtractCurves, CircleIsOneClosedLineAndTheThresholdCutsIt) {
   const Mesh mesh = make_grid(1, 40, [](double, double) { return 0.0; });
   const auto circle = [](const Point& p) { return p.x() * p.x() + p.y() * p.y() - 0.25; };
   Polylines lines;
-  prominent::extract_zero_crossing_curves(mesh, mesh.points(),
-                                          samples_of(mesh, circle, [](const Point&) { return 1.0; }), 0.5, lines);
+  prominent::extract_zero_crossing_curves(
+      mesh, mesh.points(), samples_of(mesh, circle, [](const Point&) { return 1.0; }), 0.5, lines);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_TRUE(lines[0].is_closed);
   const double h = 2.0 / 40;
-  for (const Point& p : lines[0].points) EXPECT_NEAR(std::hypot(p.x(), p.y()), 0.5, h * h) << "interpolation error";
+  for (const Point& p : lines[0].points)
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), 0.5, h * h) << "interpolation error";
   // Strength 1 above y = 0 only: one open arc, all above.
   Polylines upper;
   prominent::extract_zero_crossing_curves(
-      mesh, mesh.points(), samples_of(mesh, circle, [](const Point& p) { return p.y() > 0 ? 1.0 : 0.0; }), 0.75,
-      upper);
+      mesh, mesh.points(), samples_of(mesh, circle, [](const Point& p) { return p.y() > 0 ? 1.0 : 0.0; }),
+      0.75, upper);
   ASSERT_EQ(upper.size(), 1u);
   EXPECT_FALSE(upper[0].is_closed);
   for (const Point& p : upper[0].points) EXPECT_GT(p.y(), -h);
@@ -87,15 +90,16 @@ constexpr int step_cells = 30;
 constexpr double edge_mean_bound = 0.25, edge_max_bound = 0.6;
 
 TEST(ExtractCurves, StepEdgeGivesOneReliefEdgeAtTheStep) {
-  const Mesh mesh = make_grid(step_half_size, step_cells,
-                              [](double x, double) { return step_height * 0.5 * (1 - std::tanh(x / step_width)); });
+  const Mesh mesh = make_grid(step_half_size, step_cells, [](double x, double) {
+    return step_height * 0.5 * (1 - std::tanh(x / step_width));
+  });
   const prominent::surface_mesh::Field_values values =
       prominent::surface_mesh::compute_field(mesh, prominent::surface_mesh::Field_settings{});
   ASSERT_TRUE(values.result.is_solved);
   Polylines lines;
-  prominent::extract_curves(mesh, mesh.points(), prominent::Curve_type::relief_edge, values.differential_quantities,
-                            values.relief_curvatures, values.relief_strengths, values.result.strength_threshold,
-                            lines);
+  prominent::extract_curves(mesh, mesh.points(), prominent::Curve_type::relief_edge,
+                            values.differential_quantities, values.relief_curvatures, values.relief_strengths,
+                            values.result.strength_threshold, lines);
   ASSERT_EQ(lines.size(), 1u);
   const double l = values.result.median_edge_length;
   double sum = 0, largest = 0;

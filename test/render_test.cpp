@@ -24,7 +24,8 @@ constexpr double coverage_tolerance = 0.01;
 
 /// returns a scene of the synthetic relief `name` (noise-free), and its domain's area.
 render::Scene relief_scene(const std::string& name, std::size_t vertices, double& domain_area) {
-  const prominent::synthetic::Relief relief = prominent::synthetic::generate_preset_relief(name, vertices, 0, false, 1);
+  const prominent::synthetic::Relief relief =
+      prominent::synthetic::generate_preset_relief(name, vertices, 0, false, 1);
   render::Scene scene;
   for (const auto& p : relief.input_positions) scene.positions.push_back({p.x(), p.y(), p.z()});
   for (const auto& t : relief.triangles)
@@ -84,14 +85,15 @@ TEST(Render, TiltedAndPerspectiveCoverageMatchTheAnalyticArea) {
   settings.view.projection = render::Projection::perspective;
   const render::Rendering r = render::render(scene, settings);
   EXPECT_NEAR(double(r.covered_pixels), 4 * 120 * 120, coverage_tolerance * 4 * 120 * 120);
-  // Tilted in perspective: the near half looks larger than the far half.
+  // Tilted in perspective: the near half looks larger than the far half. An elevated camera is nearer to
+  // the edge y = +1, which stays at the top of the image.
   settings.view.elevation_degrees = 50;
   const render::Rendering tilted = render::render(scene, settings);
   std::size_t upper = 0, lower = 0;
   for (int y = 0; y < settings.height; ++y)
     for (int x = 0; x < settings.width; ++x)
       if (tilted.image.pixel(x, y)[3] == 255) (y < settings.height / 2 ? upper : lower)++;
-  EXPECT_GT(lower, upper + upper / 10) << "the edge nearer to an elevated camera is the lower one";
+  EXPECT_GT(upper, lower + lower / 10) << "the half nearer to the camera covers more pixels";
 }
 
 TEST(Render, IdenticalAcrossRunsAndThreadCounts) {
@@ -140,7 +142,8 @@ TEST(Render, PngRoundTripIsExactAndDeterministic) {
   for (int x = 0; x < 37; ++x) image.pixel(x, 5)[0] = std::uint8_t(7 * x);
   EXPECT_GT(render::draw_text(image, 1, 10, "Scale 1.5 mm", 1, {0, 0, 0}), 0);
   const std::filesystem::path directory = std::filesystem::temp_directory_path();
-  const std::string a = (directory / ("prominent_render_test_a_" + std::to_string(std::random_device{}()) + ".png")).string();
+  const std::string a =
+      (directory / ("prominent_render_test_a_" + std::to_string(std::random_device{}()) + ".png")).string();
   const std::string b = a + ".b.png";
   render::write_png(a, image);
   render::write_png(b, image);

@@ -86,8 +86,9 @@ std::vector<double> restrict_to(const std::vector<double>& values, const std::ve
 }
 
 /// returns the scalar `kind` (not prominent) of jets.
-std::vector<double> jet_scalar(const std::vector<prominent::Differential_quantities<prominent::surface_mesh::Kernel>>& dq,
-                               Curvature_scalar kind) {
+std::vector<double> jet_scalar(
+    const std::vector<prominent::Differential_quantities<prominent::surface_mesh::Kernel>>& dq,
+    Curvature_scalar kind) {
   std::vector<double> out(dq.size());
   const prominent::surface_mesh::Kernel::Vector_3 unused(1, 0, 0);
   for (std::size_t v = 0; v < dq.size(); ++v) out[v] = prominent::curvature_scalar(dq[v], kind, unused);
@@ -133,20 +134,25 @@ int main(int argc, char** argv) {
               cpu_model().c_str(), date);
   std::printf(
       "- %zu target vertices per mesh, seed %llu; Spearman rank correlation over relief vertices between the "
-      "scalar on the noisy mesh and the clean surface's normal curvature along the true direction; prominent at "
-      "the library defaults; baselines from the same jets (2 rings, degree 3), and [in brackets] at their best "
+      "scalar on the noisy mesh and the clean surface's normal curvature along the true direction; prominent "
+      "at "
+      "the library defaults; baselines from the same jets (2 rings, degree 3), and [in brackets] at their "
+      "best "
       "ring count of 2-5 chosen against the truth\n\n",
       vertex_count, static_cast<unsigned long long>(seed));
   std::printf(
-      "| family | noise | relief vertices | prominent kappa(s) | mean | maximal k1 | max(k1, k2) | prominent - best "
-      "baseline | must show (>= %.1f at noise %.1f) | field time (s) |\n|---|---|---|---|---|---|---|---|---|---|\n",
+      "| family | noise | relief vertices | prominent kappa(s) | mean | maximal k1 | max(k1, k2) | prominent "
+      "- best "
+      "baseline | must show (>= %.1f at noise %.1f) | field time (s) "
+      "|\n|---|---|---|---|---|---|---|---|---|---|\n",
       must_show_margin, must_show_noise);
   bool is_shown = true;
   try {
     for (const std::string& family : family_names)
       for (double noise : noise_levels) {
         std::fprintf(stderr, "coloring_quality: %s, noise %g\n", family.c_str(), noise);
-        const synthetic::Relief relief = synthetic::generate_preset_relief(family, vertex_count, noise, false, seed);
+        const synthetic::Relief relief =
+            synthetic::generate_preset_relief(family, vertex_count, noise, false, seed);
         const prominent::io::Mesh mesh = prominent::benchmark::make_relief_mesh(relief);
         std::vector<std::size_t> relief_vertices;
         for (std::size_t v = 0; v < relief.number_of_vertices(); ++v)
@@ -156,10 +162,13 @@ int main(int argc, char** argv) {
         prominent::surface_mesh::Field_settings settings;
         settings.threads = threads;
         const auto start = std::chrono::steady_clock::now();
-        const prominent::surface_mesh::Field_values values = prominent::surface_mesh::compute_field(mesh, settings);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const prominent::surface_mesh::Field_values values =
+            prominent::surface_mesh::compute_field(mesh, settings);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!values.result.is_solved) throw std::runtime_error("the field solve failed on " + family);
-        const double prominent_score = spearman(restrict_to(values.prominent_curvatures, relief_vertices), truth);
+        const double prominent_score =
+            spearman(restrict_to(values.prominent_curvatures, relief_vertices), truth);
 
         std::array<double, 3> same_jets{}, best{-2, -2, -2};
         std::array<int, 3> best_rings{};
@@ -182,18 +191,21 @@ int main(int argc, char** argv) {
         const double margin = prominent_score - best_baseline;
         const bool is_checked = noise == must_show_noise;
         if (is_checked && margin < must_show_margin) is_shown = false;
-        std::printf("| %s | %.2f | %zu | **%.3f** | %.3f [%.3f, %d rings] | %.3f [%.3f, %d] | %.3f [%.3f, %d] | %+.3f | %s | %.2f |\n",
-                    family.c_str(), noise, relief_vertices.size(), prominent_score, same_jets[0], best[0],
-                    best_rings[0], same_jets[1], best[1], best_rings[1], same_jets[2], best[2], best_rings[2], margin,
-                    is_checked ? (margin >= must_show_margin ? "yes" : "**no**") : "-", seconds);
+        std::printf(
+            "| %s | %.2f | %zu | **%.3f** | %.3f [%.3f, %d rings] | %.3f [%.3f, %d] | %.3f [%.3f, %d] | "
+            "%+.3f | %s | %.2f |\n",
+            family.c_str(), noise, relief_vertices.size(), prominent_score, same_jets[0], best[0],
+            best_rings[0], same_jets[1], best[1], best_rings[1], same_jets[2], best[2], best_rings[2], margin,
+            is_checked ? (margin >= must_show_margin ? "yes" : "**no**") : "-", seconds);
         std::fflush(stdout);
       }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "coloring_quality: %s\n", e.what());
     return 1;
   }
-  std::printf("\nThe margin is over the better of the mean and maximal (k1) baselines at their best ring count. "
-              "Must show at noise %.1f on every family: %s.\n",
-              must_show_noise, is_shown ? "**met**" : "**not met**");
+  std::printf(
+      "\nThe margin is over the better of the mean and maximal (k1) baselines at their best ring count. "
+      "Must show at noise %.1f on every family: %s.\n",
+      must_show_noise, is_shown ? "**met**" : "**not met**");
   return 0;
 }

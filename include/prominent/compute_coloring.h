@@ -180,8 +180,8 @@ typename Kernel::FT curvature_scalar(const Differential_quantities<Kernel>& dq, 
 /// What `compute_coloring` did.
 struct Coloring_result {
   std::size_t number_of_vertices = 0;
-  std::size_t number_of_non_finite = 0;  ///< scalars that were NaN or infinite (NaN: middle colour)
-  double minimum = 0, maximum = 0;       ///< of the finite scalars
+  std::size_t number_of_non_finite = 0;        ///< scalars that were NaN or infinite (NaN: middle colour)
+  double minimum = 0, maximum = 0;             ///< of the finite scalars
   double lowest_value = 0, highest_value = 0;  ///< their positions in the colour map, in [0, 1]
 };
 

@@ -15,10 +15,10 @@
 
 #include <prominent/differential_quantities.h>
 
+#include <CGAL/Origin.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
-#include <CGAL/Origin.h>
 
 #include <algorithm>
 #include <array>
@@ -128,7 +128,8 @@ Curves_result extract_zero_crossing_curves(
       const auto va = target(h[i], tmesh), vb = target(h[j], tmesh);
       const Point& pa = get(vpm, va);
       const Point& pb = get(vpm, vb);
-      const Point p(pa.x() + t * (pb.x() - pa.x()), pa.y() + t * (pb.y() - pa.y()), pa.z() + t * (pb.z() - pa.z()));
+      const Point p(pa.x() + t * (pb.x() - pa.x()), pa.y() + t * (pb.y() - pa.y()),
+                    pa.z() + t * (pb.z() - pa.z()));
       const double strength = (1 - t) * s.strengths[i] + t * s.strengths[j];
       const edge_descriptor e = edge(halfedge(va, vb, tmesh).first, tmesh);
       auto inserted = crossing_of_edge.emplace(e, crossings.size());
@@ -147,7 +148,8 @@ Curves_result extract_zero_crossing_curves(
   // Join segments through their shared crossings (each crossing is on one edge: at most two segments).
   std::vector<std::array<std::ptrdiff_t, 2>> incident(crossings.size(), {-1, -1});
   for (std::size_t s = 0; s < segments.size(); ++s)
-    for (std::size_t c : segments[s]) (incident[c][0] < 0 ? incident[c][0] : incident[c][1]) = std::ptrdiff_t(s);
+    for (std::size_t c : segments[s])
+      (incident[c][0] < 0 ? incident[c][0] : incident[c][1]) = std::ptrdiff_t(s);
   std::vector<bool> is_used(segments.size(), false);
   const auto other_segment = [&](std::size_t c, std::size_t s) {
     return incident[c][0] == std::ptrdiff_t(s) ? incident[c][1] : incident[c][0];
@@ -198,8 +200,9 @@ enum class Curve_type { relief_edge, ridge, valley, demarcating };
 template <typename TriangleMesh, typename VertexPointMap, typename Kernel>
 Curves_result extract_curves(
     const TriangleMesh& tmesh, VertexPointMap vpm, Curve_type type,
-    const std::vector<Differential_quantities<Kernel>>& quantities, const std::vector<double>& relief_curvatures,
-    const std::vector<double>& relief_strengths, double strength_threshold,
+    const std::vector<Differential_quantities<Kernel>>& quantities,
+    const std::vector<double>& relief_curvatures, const std::vector<double>& relief_strengths,
+    double strength_threshold,
     std::vector<Feature_polyline<typename boost::property_traits<VertexPointMap>::value_type>>& polylines,
     std::size_t minimal_segments = internal::default_minimal_curve_segments) {
   const auto index_map = get(boost::vertex_index, tmesh);
@@ -214,7 +217,8 @@ Curves_result extract_curves(
     const auto samples = [&](auto f) {
       Face_samples s;
       const auto c = corners(f);
-      for (int i = 0; i < 3; ++i) s.values[i] = relief_curvatures[c[i]], s.strengths[i] = relief_strengths[c[i]];
+      for (int i = 0; i < 3; ++i)
+        s.values[i] = relief_curvatures[c[i]], s.strengths[i] = relief_strengths[c[i]];
       return s;
     };
     return extract_zero_crossing_curves(tmesh, vpm, samples, strength_threshold, polylines, minimal_segments);

@@ -33,7 +33,8 @@ int run_color(const Color_options& options) {
   const surface_mesh::Field_values values = run_field_chain(loaded.mesh, options.input, settings, messages);
   const Curvature_scalar kind = curvature_scalar_names().at(options.method);
   const std::vector<double> scalars = curvature_scalars(values, kind);
-  const Color_mapping mapping = make_mapping(scalars, options.coloring, options.method + " curvature", messages);
+  const Color_mapping mapping =
+      make_mapping(scalars, options.coloring, options.method + " curvature", messages);
 
   io::Vertex_table table = make_field_table(values);
   const std::string column = scalar_column_name(kind);

@@ -34,7 +34,8 @@ int run_compare(const Compare_options& options) {
   Loaded_mesh loaded = load_mesh(options.input, messages);
   const render::Render_settings settings =
       resolve_render_settings(options.view, loaded.mesh, options.common.threads);
-  const surface_mesh::Field_values values = run_field_chain(loaded.mesh, options.input, field_settings, messages);
+  const surface_mesh::Field_values values =
+      run_field_chain(loaded.mesh, options.input, field_settings, messages);
 
   const auto start = std::chrono::steady_clock::now();
   render::Scene scene = make_scene(loaded.mesh);
@@ -42,23 +43,25 @@ int run_compare(const Compare_options& options) {
   std::vector<std::string> labels{"original", "mean curvature", "maximal curvature", "prominent"};
   render::Rendering original = render::render(scene, settings);
   messages.print(describe_rendering(original, settings));
-  panels.push_back(std::move(original.image));
+  panels.push_back(final_image(original, options.view));
   render::Render_settings colored = settings;
   if (!options.is_shaded) colored.lighting = render::Lighting::none;
-  for (const auto& [name, kind] : {std::pair{"mean", Curvature_scalar::mean},
-                                   std::pair{"max", Curvature_scalar::maximal},
-                                   std::pair{"prominent", Curvature_scalar::prominent}}) {
+  for (const auto& [name, kind] :
+       {std::pair{"mean", Curvature_scalar::mean}, std::pair{"max", Curvature_scalar::maximal},
+        std::pair{"prominent", Curvature_scalar::prominent}}) {
     const std::vector<double> scalars = curvature_scalars(values, kind);
-    scene.colors = map_colors(scalars, make_mapping(scalars, options.coloring, std::string(name) + " curvature", messages));
-    panels.push_back(render::render(scene, colored).image);
+    scene.colors = map_colors(
+        scalars, make_mapping(scalars, options.coloring, std::string(name) + " curvature", messages));
+    panels.push_back(final_image(render::render(scene, colored), options.view));
   }
   if (!options.has_labels) labels.assign(labels.size(), "");
-  const render::Image sheet = render::make_sheet(panels, labels, std::max(2, settings.height / 160));
+  const render::Image sheet = render::make_sheet(panels, labels, std::max(2, panels[0].height / 160));
   render::write_png(options.output, sheet);
   std::ostringstream summary;
   summary.precision(3);
-  summary << "compare: 4 panels of " << settings.width << "x" << settings.height << " in " << seconds_since(start)
-          << " s; wrote " << options.output << " (" << sheet.width << "x" << sheet.height << ")";
+  summary << "compare: 4 panels of " << panels[0].width << "x" << panels[0].height << " in "
+          << seconds_since(start) << " s; wrote " << options.output << " (" << sheet.width << "x"
+          << sheet.height << ")";
   messages.print(summary.str());
   return exit_success;
 }

@@ -6,6 +6,7 @@
 #include "field_chain.h"
 #include "figures.h"
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -23,10 +24,23 @@ struct Render_options {
   bool has_field = false;
   double glyph_spacing = 14;
   std::string curves;
+  std::vector<int> crop;  ///< x y width height of the final image, or empty
   Curve_line_options curve_lines;
   Field_chain_options chain;
   Common_options common;
 };
+
+/// returns the part `box` (x, y, width, height) of `image`; throws `Usage_error` unless it lies inside.
+render::Image crop_image(const render::Image& image, const std::vector<int>& box) {
+  const int x0 = box[0], y0 = box[1], w = box[2], h = box[3];
+  if (x0 < 0 || y0 < 0 || w <= 0 || h <= 0 || x0 + w > image.width || y0 + h > image.height)
+    throw Usage_error("--crop " + std::to_string(x0) + " " + std::to_string(y0) + " " + std::to_string(w) +
+                      " " + std::to_string(h) + " is not inside the " + std::to_string(image.width) + "x" +
+                      std::to_string(image.height) + " image");
+  render::Image out(w, h);
+  for (int y = 0; y < h; ++y) std::copy_n(image.pixel(x0, y0 + y), 4 * std::size_t(w), out.pixel(0, y));
+  return out;
+}
 
 /// runs the subcommand.
 int run_render(const Render_options& options) {
@@ -36,7 +50,8 @@ int run_render(const Render_options& options) {
   const surface_mesh::Field_settings field_settings =
       resolve_field_settings(options.chain, options.common.threads);
   Loaded_mesh loaded = load_mesh(options.input, messages);
-  render::Render_settings settings = resolve_render_settings(options.view, loaded.mesh, options.common.threads);
+  render::Render_settings settings =
+      resolve_render_settings(options.view, loaded.mesh, options.common.threads);
   const std::size_t n = loaded.mesh.number_of_vertices();
 
   std::optional<surface_mesh::Field_values> field;
@@ -56,7 +71,8 @@ int run_render(const Render_options& options) {
     }
   } else if (scalar_names.count(options.color_by)) {
     const std::vector<double> scalars = curvature_scalars(field_values(), scalar_names.at(options.color_by));
-    colors = map_colors(scalars, make_mapping(scalars, options.coloring, options.color_by + " curvature", messages));
+    colors = map_colors(scalars,
+                        make_mapping(scalars, options.coloring, options.color_by + " curvature", messages));
   } else if (options.color_by != "none") {
     const io::Vertex_table::Column* column = loaded.attributes.find(options.color_by);
     if (!column || column->values.size() != n) {
@@ -79,17 +95,22 @@ int run_render(const Render_options& options) {
       directions = field_values().prominent_directions;
     else
       messages.print("field: the input's prominent_x, prominent_y, prominent_z");
-    const auto glyphs = field_glyphs(rendering, loaded.mesh, directions, options.glyph_spacing);
+    const auto glyphs =
+        field_glyphs(rendering, loaded.mesh, directions, options.glyph_spacing * options.view.supersampling);
     render::draw_segments(rendering, glyphs);
     messages.print("field glyphs: " + std::to_string(glyphs.size()));
   }
   if (!options.curves.empty()) {
-    const Curve_lines lines = extract_curve_lines(loaded.mesh, field_values(), options.curves,
-                                                  options.curve_lines, messages);
-    render::draw_segments(rendering, curve_segments(lines, rendering.camera, settings));
+    const Curve_lines lines =
+        extract_curve_lines(loaded.mesh, field_values(), options.curves, options.curve_lines, messages);
+    std::vector<render::Segment> segments = curve_segments(lines);
+    for (render::Segment& segment : segments) segment.width_pixels *= options.view.supersampling;
+    render::draw_segments(rendering, segments);
   }
   const double seconds = seconds_since(start);
-  render::write_png(options.output, rendering.image);
+  render::Image image = final_image(rendering, options.view);
+  if (!options.crop.empty()) image = crop_image(image, options.crop);
+  render::write_png(options.output, image);
   messages.print(describe_rendering(rendering, settings));
   std::ostringstream summary;
   summary.precision(3);
@@ -107,9 +128,10 @@ Command add_render_command(CLI::App& app) {
   command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
   command->add_option("-o,--output", options->output, "output .png")->required();
   command
-      ->add_option("--color-by", options->color_by,
-                   "prominent, mean, max, max-signed (curvature colourings), a float vertex property of a PLY "
-                   "input, colors (its red green blue), none, or auto (colors if present, else none)")
+      ->add_option(
+          "--color-by", options->color_by,
+          "prominent, mean, max, max-signed (curvature colourings), a float vertex property of a PLY "
+          "input, colors (its red green blue), none, or auto (colors if present, else none)")
       ->capture_default_str();
   add_coloring_options(*command, options->coloring);
   add_view_options(*command, options->view, "1600x1200");
@@ -121,6 +143,8 @@ Command add_render_command(CLI::App& app) {
   command->add_option("--curves", options->curves, "overlay curves: relief, ridge, valley or demarcating")
       ->check(CLI::IsMember(curve_type_names()));
   add_curve_line_options(*command, options->curve_lines);
+  command->add_option("--crop", options->crop, "keep only the part X Y WIDTH HEIGHT of the image (pixels)")
+      ->expected(4);
   add_field_chain_options(*command, options->chain);
   add_common_options(*command, options->common);
   return Command{command, [options] { return run_render(*options); }};

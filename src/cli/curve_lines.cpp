@@ -81,13 +81,15 @@ Curve_lines extract_curve_lines(const io::Mesh& mesh, const surface_mesh::Field_
         break;
     }
   }
-  if ((kind == Curve_type::ridge || kind == Curve_type::demarcating) && r.differential_quantities.jet_degree < 3)
+  if ((kind == Curve_type::ridge || kind == Curve_type::demarcating) &&
+      r.differential_quantities.jet_degree < 3)
     throw Usage_error(type + " curves need jets of degree 3 or more (--degree)");
-  const Curves_result result =
-      extract_curves(mesh, mesh.points(), kind, values.differential_quantities, values.relief_curvatures,
-                     values.relief_strengths, lines.threshold, lines.polylines, std::size_t(options.minimal_segments));
+  const Curves_result result = extract_curves(
+      mesh, mesh.points(), kind, values.differential_quantities, values.relief_curvatures,
+      values.relief_strengths, lines.threshold, lines.polylines, std::size_t(options.minimal_segments));
   std::vector<double> strengths;
-  for (const auto& line : lines.polylines) strengths.insert(strengths.end(), line.strengths.begin(), line.strengths.end());
+  for (const auto& line : lines.polylines)
+    strengths.insert(strengths.end(), line.strengths.begin(), line.strengths.end());
   if (!strengths.empty()) {
     const std::size_t rank = std::size_t(0.9 * double(strengths.size() - 1));
     std::nth_element(strengths.begin(), strengths.begin() + std::ptrdiff_t(rank), strengths.end());
@@ -124,14 +126,15 @@ std::vector<render::Segment> curve_segments(const Curve_lines& lines) {
   return segments;
 }
 
-std::size_t write_curves_svg(const std::string& path, const Curve_lines& lines, const render::Rendering& rendering) {
+std::size_t write_curves_svg(const std::string& path, const Curve_lines& lines,
+                             const render::Rendering& rendering) {
   const int W = rendering.image.width, H = rendering.image.height;
   const double tolerance = hidden_tolerance_pixels / rendering.camera.pixels_per_unit();
   std::ostringstream svg;
   svg.precision(6);
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 "
-      << W << " " << H << "\">\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+      << "\" viewBox=\"0 0 " << W << " " << H << "\">\n"
       << "<g fill=\"none\" stroke=\"black\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
   std::size_t written = 0;
   // A visible run of points becomes one polyline, its width from its mean strength.
@@ -175,7 +178,8 @@ void write_curves_ply(const std::string& path, const Curve_lines& lines) {
   }
   std::ostringstream out(std::ios::binary);
   out << "ply\nformat binary_little_endian 1.0\ncomment prominent curves\nelement vertex " << vertices
-      << "\nproperty float x\nproperty float y\nproperty float z\nproperty float strength\nproperty int curve\n"
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty float strength\nproperty int "
+         "curve\n"
       << "element edge " << edges << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
   const auto put = [&out](auto value) { out.write(reinterpret_cast<const char*>(&value), sizeof value); };
   std::int32_t curve = 0;

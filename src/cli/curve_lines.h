@@ -48,7 +48,8 @@ std::vector<render::Segment> curve_segments(const Curve_lines& lines);
 
 /// writes the curves projected by `rendering`'s camera as SVG polylines, cut where the surface hides them.
 /// Returns the number of polylines written.
-std::size_t write_curves_svg(const std::string& path, const Curve_lines& lines, const render::Rendering& rendering);
+std::size_t write_curves_svg(const std::string& path, const Curve_lines& lines,
+                             const render::Rendering& rendering);
 
 /// writes the curves as a binary PLY: vertices (x y z, strength, curve) and edges (vertex1 vertex2).
 void write_curves_ply(const std::string& path, const Curve_lines& lines);

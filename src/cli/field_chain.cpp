@@ -182,44 +182,52 @@ void add_field_chain_options(CLI::App& command, Field_chain_options& options) {
   command.add_option("--degree", options.settings.degree, "degree of the fitted jet")
       ->check(CLI::Range(2, 4))
       ->capture_default_str();
-  command.add_option("--base-scale", options.base_scale,
-                   "Gaussian scale sigma_b of the base normals: a length, or a multiple of the median edge "
-                   "length (6l)")
+  command
+      .add_option("--base-scale", options.base_scale,
+                  "Gaussian scale sigma_b of the base normals: a length, or a multiple of the median edge "
+                  "length (6l)")
       ->check(length_validator())
       ->default_str(length_text(options.settings.base_scale));
-  command.add_option("--fit-radius", options.fit_radius,
-                   "radius R of the local height image and step-edge fit: a length or a multiple of l")
+  command
+      .add_option("--fit-radius", options.fit_radius,
+                  "radius R of the local height image and step-edge fit: a length or a multiple of l")
       ->check(length_validator())
       ->default_str(length_text(options.settings.fit_radius));
-  command.add_option("--curvature-threshold", options.settings.curvature_threshold,
-                   "c_kappa: principal curvatures below c_kappa / l count as flat (Eq. 2, 4)")
+  command
+      .add_option("--curvature-threshold", options.settings.curvature_threshold,
+                  "c_kappa: principal curvatures below c_kappa / l count as flat (Eq. 2, 4)")
       ->check(finite_number_in(0, unbounded))
       ->capture_default_str();
-  command.add_option("--residual-threshold", options.settings.residual_threshold,
-                   "the step-edge test passes below this relative residual, in [0, 1] (Eq. 4)")
+  command
+      .add_option("--residual-threshold", options.settings.residual_threshold,
+                  "the step-edge test passes below this relative residual, in [0, 1] (Eq. 4)")
       ->check(finite_number_in(0, 1))
       ->capture_default_str();
-  command.add_option(
-          "--strength-threshold", options.strength_threshold,
-          "the step-edge test also needs a step strength (height variation of the fitted step) above "
-          "this: a length or a multiple of l")
+  command
+      .add_option("--strength-threshold", options.strength_threshold,
+                  "the step-edge test also needs a step strength (height variation of the fitted step) above "
+                  "this: a length or a multiple of l")
       ->check(length_validator())
       ->default_str(length_text(options.settings.strength_threshold));
-  command.add_option("--literal-edge-threshold", options.settings.literal_edge_threshold,
-                   "the paper's step test instead: absolute residual below theta / l with theta this value "
-                   "(0: off)")
+  command
+      .add_option("--literal-edge-threshold", options.settings.literal_edge_threshold,
+                  "the paper's step test instead: absolute residual below theta / l with theta this value "
+                  "(0: off)")
       ->check(finite_number_in(0, unbounded))
       ->capture_default_str();
-  command.add_option("--constraint-weight", options.settings.constraint_weight,
-                   "0: features keep their direction exactly; > 0: soft constraints of this weight")
+  command
+      .add_option("--constraint-weight", options.settings.constraint_weight,
+                  "0: features keep their direction exactly; > 0: soft constraints of this weight")
       ->check(finite_number_in(0, unbounded))
       ->capture_default_str();
-  command.add_option("--representation", options.representation,
-                   "line: doubled-angle line field; vector: the paper's single-angle field")
+  command
+      .add_option("--representation", options.representation,
+                  "line: doubled-angle line field; vector: the paper's single-angle field")
       ->check(CLI::IsMember(representation_names))
       ->default_str(name_of(representation_names, options.settings.representation));
-  command.add_option("--solver", options.solver,
-                   "cg: multigrid-preconditioned conjugate gradient; direct: sparse LDLT factorisation")
+  command
+      .add_option("--solver", options.solver,
+                  "cg: multigrid-preconditioned conjugate gradient; direct: sparse LDLT factorisation")
       ->check(CLI::IsMember(solver_names))
       ->default_str(name_of(solver_names, options.settings.solver));
 }

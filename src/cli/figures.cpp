@@ -28,10 +28,11 @@ constexpr double minimal_mean_normal_fraction = 0.2;
 }  // namespace
 
 const std::map<std::string, Curvature_scalar>& curvature_scalar_names() {
-  static const std::map<std::string, Curvature_scalar> names{{"prominent", Curvature_scalar::prominent},
-                                                             {"mean", Curvature_scalar::mean},
-                                                             {"max", Curvature_scalar::maximal},
-                                                             {"max-signed", Curvature_scalar::maximal_signed}};
+  static const std::map<std::string, Curvature_scalar> names{
+      {"prominent", Curvature_scalar::prominent},
+      {"mean", Curvature_scalar::mean},
+      {"max", Curvature_scalar::maximal},
+      {"max-signed", Curvature_scalar::maximal_signed}};
   return names;
 }
 
@@ -116,6 +117,14 @@ void add_view_options(CLI::App& command, View_options& options, const std::strin
   command.add_option("--elevation", options.elevation, "degrees towards +y, replacing the view's")
       ->check(CLI::Range(-90.0, 90.0))
       ->each([&options](const std::string&) { options.has_elevation = true; });
+  command.add_option("--roll", options.roll, "degrees the image turns counter-clockwise (180: upside down)")
+      ->check(CLI::Range(-360.0, 360.0))
+      ->capture_default_str();
+  command
+      .add_option("--supersample", options.supersampling,
+                  "anti-aliasing: render N times larger in each direction and average down")
+      ->check(CLI::Range(1, 4))
+      ->capture_default_str();
   command.add_flag("--perspective", options.is_perspective, "perspective projection (default orthographic)");
   command.add_option("--fov", options.field_of_view, "vertical field of view of --perspective, degrees")
       ->check(CLI::Range(1.0, 170.0))
@@ -168,8 +177,9 @@ render::Render_settings resolve_render_settings(const View_options& options, con
       area += std::sqrt(n.squared_length());
     }
     const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
-    settings.view = length > minimal_mean_normal_fraction * area ? render::view_from_direction(sum, projection)
-                                                                : render::view_preset("front");
+    settings.view = length > minimal_mean_normal_fraction * area
+                        ? render::view_from_direction(sum, projection)
+                        : render::view_preset("front");
   } else {
     settings.view = render::view_preset(options.view);
   }
@@ -177,7 +187,9 @@ render::Render_settings resolve_render_settings(const View_options& options, con
   settings.view.field_of_view_degrees = options.field_of_view;
   if (options.has_azimuth) settings.view.azimuth_degrees = options.azimuth;
   if (options.has_elevation) settings.view.elevation_degrees = options.elevation;
-  settings.pixels_per_unit = options.pixels_per_unit;
+  settings.view.roll_degrees = options.roll;
+  settings.pixels_per_unit = options.pixels_per_unit * options.supersampling;
+  settings.width *= options.supersampling, settings.height *= options.supersampling;
   settings.is_transparent = options.is_transparent;
   settings.has_scale_bar = options.has_scale_bar;
   settings.unit = options.unit;
@@ -186,13 +198,18 @@ render::Render_settings resolve_render_settings(const View_options& options, con
   return settings;
 }
 
+render::Image final_image(const render::Rendering& rendering, const View_options& options) {
+  return render::downsample(rendering.image, options.supersampling);
+}
+
 std::string describe_rendering(const render::Rendering& rendering, const render::Render_settings& settings) {
   std::ostringstream out;
   out.precision(4);
   out << "view azimuth " << settings.view.azimuth_degrees << ", elevation " << settings.view.elevation_degrees
       << ", " << (rendering.camera.is_perspective() ? "perspective" : "orthographic") << ", "
-      << settings.width << "x" << settings.height << ", " << rendering.camera.pixels_per_unit()
+      << rendering.image.width << "x" << rendering.image.height << ", " << rendering.camera.pixels_per_unit()
       << " pixels per unit";
+  if (rendering.image.width != settings.width) out << " (supersampled)";
   return out.str();
 }
 
@@ -241,17 +258,17 @@ std::vector<render::Segment> field_glyphs(const render::Rendering& rendering, co
     const auto& p = mesh.point(io::Mesh::Vertex_index(std::uint32_t(v)));
     const auto& d = directions[std::size_t(v)];
     // Scale so that the glyph's projection on the view plane is 0.8 spacing long.
-    const double in_plane = std::hypot(d * surface_mesh::Kernel::Vector_3(camera.right()[0], camera.right()[1],
-                                                                          camera.right()[2]),
-                                       d * surface_mesh::Kernel::Vector_3(camera.up()[0], camera.up()[1],
-                                                                          camera.up()[2]));
+    const double in_plane = std::hypot(
+        d * surface_mesh::Kernel::Vector_3(camera.right()[0], camera.right()[1], camera.right()[2]),
+        d * surface_mesh::Kernel::Vector_3(camera.up()[0], camera.up()[1], camera.up()[2]));
     if (!(in_plane > 0.2)) continue;  // nearly along the view: no readable direction
     const double half = 0.4 * spacing / camera.pixels_per_unit() / in_plane;
     render::Segment s;
     s.a = {p.x() - half * d.x(), p.y() - half * d.y(), p.z() - half * d.z()};
     s.b = {p.x() + half * d.x(), p.y() + half * d.y(), p.z() + half * d.z()};
     s.color = glyph_color;
-    s.width_pixels = std::max(1.5, spacing / 8);
+    s.width_pixels = std::max(2.0, spacing / 7);
+    s.depth_tolerance = half * in_plane;
     glyphs.push_back(s);
   }
   return glyphs;

@@ -41,7 +41,7 @@ std::vector<Rgb> map_colors(const std::vector<double>& values, const Color_mappi
 /// The camera and image options, as given on the command line.
 struct View_options {
   std::string view = "auto";  ///< a preset, or auto: looking against the mesh's mean normal
-  double azimuth = 0, elevation = 0;
+  double azimuth = 0, elevation = 0, roll = 0;
   bool has_azimuth = false, has_elevation = false;
   bool is_perspective = false;
   double field_of_view = 30;
@@ -50,13 +50,19 @@ struct View_options {
   bool is_transparent = false, has_scale_bar = false;
   std::string unit;
   std::string lighting = "headlight";
+  int supersampling = 1;  ///< render this many times larger in each direction, then average down
 };
-/// adds --view, --azimuth, --elevation, --perspective, --fov, --size, --scale, --transparent,
+/// adds --view, --azimuth, --elevation, --roll, --supersample, --perspective, --fov, --size, --scale,
+/// --transparent,
 /// --scale-bar, --unit and --lighting, with `default_size` as the size's default.
 void add_view_options(CLI::App& command, View_options& options, const std::string& default_size);
-/// returns the render settings of `options` for `mesh`; throws `Usage_error` for a bad size.
+/// returns the render settings of `options` for `mesh`, at the supersampled size (and scale); throws
+/// `Usage_error` for a bad size.
 render::Render_settings resolve_render_settings(const View_options& options, const io::Mesh& mesh,
                                                 int threads);
+/// returns `rendering`'s image reduced by the supersampling of `options`.
+render::Image final_image(const render::Rendering& rendering, const View_options& options);
+
 /// returns "front view (azimuth 0, elevation 0), orthographic, 1600x1200, 123.4 pixels per unit".
 std::string describe_rendering(const render::Rendering& rendering, const render::Render_settings& settings);
 

@@ -48,7 +48,8 @@ void write_png(const std::string& path, const Image& image) {
   {
     File file(std::fopen(temporary.c_str(), "wb"));
     if (!file) throw std::runtime_error(path + ": cannot open for writing");
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, png_failure, png_warning_ignored);
+    png_structp png =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, png_failure, png_warning_ignored);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!png || !info) {
       png_destroy_write_struct(&png, &info);
@@ -101,7 +102,8 @@ Image read_png(const std::string& path) {
   png_init_io(png, file.get());
   png_read_info(png, info);
   const int color_type = png_get_color_type(png, info);
-  if (png_get_bit_depth(png, info) != 8 || (color_type != PNG_COLOR_TYPE_RGB && color_type != PNG_COLOR_TYPE_RGBA)) {
+  if (png_get_bit_depth(png, info) != 8 ||
+      (color_type != PNG_COLOR_TYPE_RGB && color_type != PNG_COLOR_TYPE_RGBA)) {
     png_destroy_read_struct(&png, &info, nullptr);
     throw std::runtime_error(path + ": only 8-bit RGB and RGBA PNG are read");
   }

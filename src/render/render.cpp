@@ -33,12 +33,18 @@ constexpr double near_plane_fraction = 1e-3;
 /// an overlay point is visible when within this many pixels (in depth units) of the surface in front of it.
 constexpr double overlay_depth_tolerance_pixels = 2.5;
 
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const Vec& a, const Vec& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 Vec cross(const Vec& a, const Vec& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec add_scaled(const Vec& a, double s, const Vec& b) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
+Vec sub(const Vec& a, const Vec& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+Vec add_scaled(const Vec& a, double s, const Vec& b) {
+  return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]};
+}
 Vec normalized(const Vec& a) {
   const double n = std::sqrt(dot(a, a));
   return n > 0 ? Vec{a[0] / n, a[1] / n, a[2] / n} : Vec{0, 0, 0};
@@ -58,9 +64,7 @@ void parallel_for_each(std::size_t n, int threads, const Body& body) {
 #ifdef PROMINENT_RENDER_WITH_TBB
   if (threads != 1) {
     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-      tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { body(i); });
-    });
+    arena.execute([&] { tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { body(i); }); });
     return;
   }
 #else
@@ -116,7 +120,9 @@ View view_preset(const std::string& name) {
   throw std::invalid_argument("unknown view '" + name + "' (front, back, left, right, top, bottom)");
 }
 
-std::vector<std::string> view_preset_names() { return {"front", "back", "left", "right", "top", "bottom"}; }
+std::vector<std::string> view_preset_names() {
+  return {"front", "back", "left", "right", "top", "bottom"};
+}
 
 View view_from_direction(const std::array<double, 3>& direction, Projection projection) {
   View view;
@@ -138,6 +144,12 @@ Camera::Camera(const std::vector<std::array<double, 3>>& positions, const Render
   if (dot(right_, right_) < 1e-12) right_ = {std::cos(azimuth), 0, -std::sin(azimuth)};
   right_ = normalized(right_);
   up_ = normalized(cross(backward_, right_));
+  if (settings.view.roll_degrees != 0) {
+    const double roll = settings.view.roll_degrees * pi / 180, c = std::cos(roll), s = std::sin(roll);
+    const Vec right = right_;
+    right_ = add_scaled(Vec{c * right[0], c * right[1], c * right[2]}, s, up_);
+    up_ = add_scaled(Vec{c * up_[0], c * up_[1], c * up_[2]}, -s, right);
+  }
   half_width_ = 0.5 * settings.width;
   half_height_ = 0.5 * settings.height;
   is_perspective_ = settings.view.projection == Projection::perspective;
@@ -203,8 +215,9 @@ bool Rendering::is_visible(const std::array<double, 3>& p, double tolerance) con
   return s[2] <= double(depth[std::size_t(y) * std::size_t(image.width) + x]) + tolerance;
 }
 
-std::vector<std::array<double, 3>> vertex_normals(const std::vector<std::array<double, 3>>& positions,
-                                                  const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+std::vector<std::array<double, 3>> vertex_normals(
+    const std::vector<std::array<double, 3>>& positions,
+    const std::vector<std::array<std::uint32_t, 3>>& triangles) {
   std::vector<Vec> normals(positions.size(), Vec{0, 0, 0});
   for (const auto& t : triangles) {
     const Vec n = cross(sub(positions[t[1]], positions[t[0]]), sub(positions[t[2]], positions[t[0]]));
@@ -220,8 +233,9 @@ void draw_segments(Rendering& rendering, const std::vector<Segment>& segments) {
   const bool is_perspective = camera.is_perspective();
   const double near_depth = near_plane_fraction / std::max(camera.pixels_per_unit(), 1e-300);
   // Sampled every half pixel; a sample is drawn where no surface hides it.
-  const double tolerance = overlay_depth_tolerance_pixels / camera.pixels_per_unit();
+  const double default_tolerance = overlay_depth_tolerance_pixels / camera.pixels_per_unit();
   for (const Segment& segment : segments) {
+    const double tolerance = segment.depth_tolerance > 0 ? segment.depth_tolerance : default_tolerance;
     const Vec a = camera.project(segment.a), b = camera.project(segment.b);
     if (is_perspective && (a[2] <= near_depth || b[2] <= near_depth)) continue;
     const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
@@ -256,17 +270,17 @@ Rendering render(const Scene& scene, const Render_settings& settings) {
   out.camera = Camera(scene.positions, settings);
   const Camera& camera = out.camera;
   const int W = settings.width, H = settings.height;
-  const std::array<std::uint8_t, 4> background =
-      settings.is_transparent ? std::array<std::uint8_t, 4>{255, 255, 255, 0}
-                              : std::array<std::uint8_t, 4>{255, 255, 255, 255};
+  const std::array<std::uint8_t, 4> background = settings.is_transparent
+                                                     ? std::array<std::uint8_t, 4>{255, 255, 255, 0}
+                                                     : std::array<std::uint8_t, 4>{255, 255, 255, 255};
   out.image = Image(W, H, background);
   out.depth.assign(std::size_t(W) * std::size_t(H), std::numeric_limits<float>::infinity());
 
   // Vertices to screen space, shaded.
   const std::vector<Vec> normals = vertex_normals(scene.positions, scene.triangles);
-  const Vec key = normalized(add_scaled(add_scaled(add_scaled(Vec{0, 0, 0}, key_light[0], camera.right()),
-                                                   key_light[1], camera.up()),
-                                        key_light[2], camera.backward()));
+  const Vec key = normalized(add_scaled(
+      add_scaled(add_scaled(Vec{0, 0, 0}, key_light[0], camera.right()), key_light[1], camera.up()),
+      key_light[2], camera.backward()));
   const double near_depth = near_plane_fraction / std::max(camera.pixels_per_unit(), 1e-300);
   std::vector<Screen_vertex> screen(scene.positions.size());
   parallel_for_each(scene.positions.size(), settings.threads, [&](std::size_t v) {
@@ -385,9 +399,29 @@ Rendering render(const Scene& scene, const Render_settings& settings) {
         p[0] = p[1] = p[2] = 0, p[3] = 255;
       }
     char text[64];
-    std::snprintf(text, sizeof text, "%g%s%s", length, settings.unit.empty() ? "" : " ", settings.unit.c_str());
+    std::snprintf(text, sizeof text, "%g%s%s", length, settings.unit.empty() ? "" : " ",
+                  settings.unit.c_str());
     draw_text(out.image, x0, y0 - 9 * text_scale, text, text_scale, Rgb{0, 0, 0});
   }
+  return out;
+}
+
+Image downsample(const Image& image, int factor) {
+  if (factor <= 1) return image;
+  Image out(image.width / factor, image.height / factor);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      double sum[3] = {0, 0, 0}, alpha = 0;
+      for (int dy = 0; dy < factor; ++dy)
+        for (int dx = 0; dx < factor; ++dx) {
+          const std::uint8_t* p = image.pixel(x * factor + dx, y * factor + dy);
+          for (int c = 0; c < 3; ++c) sum[c] += double(p[c]) * p[3];
+          alpha += p[3];
+        }
+      std::uint8_t* q = out.pixel(x, y);
+      for (int c = 0; c < 3; ++c) q[c] = alpha > 0 ? std::uint8_t(std::lround(sum[c] / alpha)) : 255;
+      q[3] = std::uint8_t(std::lround(alpha / (factor * factor)));
+    }
   return out;
 }
 

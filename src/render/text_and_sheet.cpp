@@ -91,7 +91,8 @@ Image make_sheet(const std::vector<Image>& images, const std::vector<std::string
         std::uint8_t* target = sheet.pixel(x + column, y + row);
         // composite over the sheet's white
         const int alpha = source[3];
-        for (int c = 0; c < 3; ++c) target[c] = std::uint8_t((source[c] * alpha + 255 * (255 - alpha) + 127) / 255);
+        for (int c = 0; c < 3; ++c)
+          target[c] = std::uint8_t((source[c] * alpha + 255 * (255 - alpha) + 127) / 255);
         target[3] = 255;
       }
     if (i < labels.size() && !labels[i].empty())

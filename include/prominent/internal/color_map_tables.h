@@ -71,7 +71,8 @@ inline const std::array<std::array<std::uint8_t, 3>, uniform_table_size>& unifor
       const double C = uniform_chroma_start + f * (uniform_chroma_end - uniform_chroma_start);
       const double h = (uniform_hue_start + f * (uniform_hue_end - uniform_hue_start)) * pi / 180.0;
       const auto rgb = in_gamut_color(L, C, h);
-      for (int c = 0; c < 3; ++c) t[i][c] = static_cast<std::uint8_t>(std::lround(255.0 * srgb_encode(rgb[c])));
+      for (int c = 0; c < 3; ++c)
+        t[i][c] = static_cast<std::uint8_t>(std::lround(255.0 * srgb_encode(rgb[c])));
     }
     return t;
   }();

@@ -47,6 +47,7 @@ enum class Lighting {
 struct View {
   double azimuth_degrees = 0;
   double elevation_degrees = 0;
+  double roll_degrees = 0;  ///< turns the image counter-clockwise about the view axis (180: upside down)
   Projection projection = Projection::orthographic;
   double field_of_view_degrees = 30;  ///< perspective only: the vertical angle that the framing uses
 };
@@ -64,6 +65,9 @@ struct Segment {
   std::array<double, 3> a, b;
   Rgb color{0, 0, 0};
   double width_pixels = 1.5;
+  /// a sample is hidden when the surface is in front of it by more than this (mesh units); 0: 2.5 pixels'
+  /// worth. Glyphs drawn in a tangent plane need about their half length on a rough surface.
+  double depth_tolerance = 0;
 };
 
 /// What to draw: triangles over `positions`, optional per-vertex colours and line overlays.
@@ -82,7 +86,7 @@ struct Render_settings {
   double pixels_per_unit = 0;
   double margin = 0.04;  ///< fitting leaves this fraction of the smaller image side free on each side
   Lighting lighting = Lighting::headlight;
-  double ambient = 0.12;  ///< added to the diffuse term, which is scaled by 1 - ambient
+  double ambient = 0.12;        ///< added to the diffuse term, which is scaled by 1 - ambient
   bool is_transparent = false;  ///< transparent background (else white)
   bool has_scale_bar = false;   ///< a bar of a round length at the lower left, labelled with `unit`
   std::string unit;             ///< the label after the bar's length, e.g. "mm"; empty: no unit
@@ -127,8 +131,8 @@ struct Rendering {
 /// renders `scene` with `settings`. Throws `std::invalid_argument` for a bad size or an index out of range.
 Rendering render(const Scene& scene, const Render_settings& settings);
 
-/// draws `segments` over `rendering`, hidden where its surface lies in front of them (by more than 2.5
-/// pixels' worth of depth).
+/// draws `segments` over `rendering`, hidden where its surface lies in front of them (by more than their
+/// `depth_tolerance`).
 void draw_segments(Rendering& rendering, const std::vector<Segment>& segments);
 
 /// returns the area-weighted vertex normals of a triangle soup (unit; zero for a vertex without area).
@@ -144,6 +148,10 @@ int text_width(const std::string& text, int scale);
 /// returns one image with `images` side by side in a row, each with its label centred above it (no label
 /// row when every label is empty), on white.
 Image make_sheet(const std::vector<Image>& images, const std::vector<std::string>& labels, int label_scale);
+
+/// returns `image` reduced by `factor` in both directions, each pixel the mean of a factor x factor block
+/// (colours weighted by alpha): anti-aliasing by supersampling. \pre the sizes are multiples of `factor`
+Image downsample(const Image& image, int factor);
 
 /// writes `image` as an 8-bit PNG (RGB when fully opaque, RGBA otherwise). Atomic (temporary file, then
 /// rename). Throws `std::runtime_error` naming the file on failure.
