@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "prominent/compute_coloring.h"
+#include "prominent/smooth_along_field.h"
 #include "prominent/surface_mesh/compute_field.h"
 #include "prominent/surface_mesh/estimate_curvature.h"
 #include "relief_mesh.h"
@@ -46,6 +47,8 @@ constexpr std::array<double, 3> noise_levels = {0.0, 0.15, 0.3};
 constexpr double must_show_noise = 0.3, must_show_margin = 0.1;
 constexpr std::size_t default_vertex_count = 60000;
 constexpr std::array<int, 4> baseline_rings = {2, 3, 4, 5};
+/// the along-field smoothing of kappa(s) [ours]: Gaussian scales along and across the features, in l.
+constexpr double along_sigma = 2.0, across_sigma = 0.5;
 
 /// returns the ranks of `values` (1-based, ties get their mean rank).
 std::vector<double> ranks(const std::vector<double>& values) {
@@ -134,19 +137,17 @@ int main(int argc, char** argv) {
               cpu_model().c_str(), date);
   std::printf(
       "- %zu target vertices per mesh, seed %llu; Spearman rank correlation over relief vertices between the "
-      "scalar on the noisy mesh and the clean surface's normal curvature along the true direction; prominent "
-      "at "
-      "the library defaults; baselines from the same jets (2 rings, degree 3), and [in brackets] at their "
-      "best "
-      "ring count of 2-5 chosen against the truth\n\n",
+      "scalar on the noisy mesh and the clean surface's normal curvature along the true direction; every "
+      "scalar from the jets the field uses (2 rings, degree 3: the library defaults), and [in brackets] at "
+      "its best ring count of 2-5, chosen against the truth\n\n",
       vertex_count, static_cast<unsigned long long>(seed));
   std::printf(
-      "| family | noise | relief vertices | prominent kappa(s) | mean | maximal k1 | max(k1, k2) | prominent "
-      "- best "
-      "baseline | must show (>= %.1f at noise %.1f) | field time (s) "
-      "|\n|---|---|---|---|---|---|---|---|---|---|\n",
+      "| family | noise | relief vertices | prominent kappa(s) [best rings] | kappa(s) smoothed along the "
+      "field | "
+      "mean [best] | maximal k1 [best] | max(k1, k2) [best] | margin, same jets (>= %.1f at noise %.1f?) | "
+      "margin, each at its best rings | field time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
       must_show_margin, must_show_noise);
-  bool is_shown = true;
+  bool is_shown = true, is_shown_tuned = true;
   try {
     for (const std::string& family : family_names)
       for (double noise : noise_levels) {
@@ -169,6 +170,25 @@ int main(int argc, char** argv) {
         if (!values.result.is_solved) throw std::runtime_error("the field solve failed on " + family);
         const double prominent_score =
             spearman(restrict_to(values.prominent_curvatures, relief_vertices), truth);
+        std::vector<prominent::surface_mesh::Kernel::Vector_3> normals;
+        for (const auto& q : values.differential_quantities) normals.push_back(q.normal);
+        const double l = values.result.median_edge_length;
+        const std::vector<double> smoothed = prominent::smooth_along_field(
+            mesh, mesh.points(), values.prominent_curvatures, values.prominent_directions, normals,
+            along_sigma * l, across_sigma * l, threads);
+        const double smoothed_score = spearman(restrict_to(smoothed, relief_vertices), truth);
+        // prominent at its own best ring count (the same oracle as the baselines')
+        double best_prominent = prominent_score;
+        int best_prominent_rings = settings.rings;
+        for (int rings : baseline_rings) {
+          if (rings == settings.rings) continue;
+          prominent::surface_mesh::Field_settings other_settings = settings;
+          other_settings.rings = rings;
+          const auto other = prominent::surface_mesh::compute_field(mesh, other_settings);
+          if (!other.result.is_solved) continue;
+          const double score = spearman(restrict_to(other.prominent_curvatures, relief_vertices), truth);
+          if (score > best_prominent) best_prominent = score, best_prominent_rings = rings;
+        }
 
         std::array<double, 3> same_jets{}, best{-2, -2, -2};
         std::array<int, 3> best_rings{};
@@ -187,16 +207,23 @@ int main(int argc, char** argv) {
             if (score > best[k]) best[k] = score, best_rings[k] = rings;
           }
         }
+        const double same_jets_margin = prominent_score - std::max(same_jets[0], same_jets[1]);
         const double best_baseline = std::max({best[0], best[1]});
-        const double margin = prominent_score - best_baseline;
+        const double margin = best_prominent - best_baseline;
         const bool is_checked = noise == must_show_noise;
-        if (is_checked && margin < must_show_margin) is_shown = false;
+        if (is_checked && same_jets_margin < must_show_margin) is_shown = false;
+        if (is_checked && margin < must_show_margin) is_shown_tuned = false;
+        const auto verdict = [&](double m) {
+          return is_checked ? (m >= must_show_margin ? " yes" : " **no**") : "";
+        };
         std::printf(
-            "| %s | %.2f | %zu | **%.3f** | %.3f [%.3f, %d rings] | %.3f [%.3f, %d] | %.3f [%.3f, %d] | "
-            "%+.3f | %s | %.2f |\n",
-            family.c_str(), noise, relief_vertices.size(), prominent_score, same_jets[0], best[0],
-            best_rings[0], same_jets[1], best[1], best_rings[1], same_jets[2], best[2], best_rings[2], margin,
-            is_checked ? (margin >= must_show_margin ? "yes" : "**no**") : "-", seconds);
+            "| %s | %.2f | %zu | **%.3f** [%.3f, %d rings] | %.3f | %.3f [%.3f, %d rings] | %.3f [%.3f, %d] "
+            "| "
+            "%.3f [%.3f, %d] | %+.3f%s | %+.3f%s | %.2f |\n",
+            family.c_str(), noise, relief_vertices.size(), prominent_score, best_prominent,
+            best_prominent_rings, smoothed_score, same_jets[0], best[0], best_rings[0], same_jets[1], best[1],
+            best_rings[1], same_jets[2], best[2], best_rings[2], same_jets_margin, verdict(same_jets_margin),
+            margin, verdict(margin), seconds);
         std::fflush(stdout);
       }
   } catch (const std::exception& e) {
@@ -204,8 +231,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf(
-      "\nThe margin is over the better of the mean and maximal (k1) baselines at their best ring count. "
-      "Must show at noise %.1f on every family: %s.\n",
-      must_show_noise, is_shown ? "**met**" : "**not met**");
+      "\nMargins: prominent minus the better of mean and maximal (k1); 'same jets': all from the jets the "
+      "field uses (2 rings); 'best rings': each scalar at its own best ring count of 2-5, chosen against the "
+      "truth (prominent too). Smoothed: kappa(s) averaged along the field's feature lines (sigma %.1f l "
+      "along, "
+      "%.1f l across), not in the margins. Must show (>= %.1f at noise %.1f on every family): same jets %s; "
+      "best rings %s.\n",
+      along_sigma, across_sigma, must_show_margin, must_show_noise, is_shown ? "**met**" : "**not met**",
+      is_shown_tuned ? "**met**" : "**not met**");
   return 0;
 }

@@ -38,7 +38,11 @@ void write_png(const std::string& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0) throw std::runtime_error(path + ": cannot write an empty image");
   bool is_opaque = true;
   for (std::size_t i = 3; i < image.rgba.size() && is_opaque; i += 4) is_opaque = image.rgba[i] == 255;
-  const int channels = is_opaque ? 3 : 4;
+  bool is_grey = is_opaque;
+  for (std::size_t i = 0; i < image.rgba.size() && is_grey; i += 4)
+    is_grey = image.rgba[i] == image.rgba[i + 1] && image.rgba[i] == image.rgba[i + 2];
+  const int channels = is_grey ? 1 : is_opaque ? 3 : 4;
+  const int color_type = is_grey ? PNG_COLOR_TYPE_GRAY : is_opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA;
   std::vector<std::uint8_t> rows(std::size_t(image.width) * image.height * channels);
   for (std::size_t p = 0, n = std::size_t(image.width) * image.height; p < n; ++p)
     for (int c = 0; c < channels; ++c) rows[p * channels + c] = image.rgba[p * 4 + c];
@@ -63,8 +67,7 @@ void write_png(const std::string& path, const Image& image) {
       throw std::runtime_error(path + ": PNG encoding failed: " + error);
     }
     png_init_io(png, file.get());
-    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8,
-                 is_opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, color_type, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     for (int y = 0; y < image.height; ++y)
@@ -114,8 +117,12 @@ Image read_png(const std::string& path) {
     png_read_row(png, row.data(), nullptr);
     for (int x = 0; x < image.width; ++x) {
       std::uint8_t* p = image.pixel(x, y);
-      for (int c = 0; c < channels; ++c) p[c] = row[std::size_t(x) * channels + c];
-      if (channels == 3) p[3] = 255;
+      if (channels == 1) {
+        p[0] = p[1] = p[2] = row[std::size_t(x)];
+      } else {
+        for (int c = 0; c < channels; ++c) p[c] = row[std::size_t(x) * channels + c];
+      }
+      if (channels < 4) p[3] = 255;
     }
   }
   png_destroy_read_struct(&png, &info, nullptr);
