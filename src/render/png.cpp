@@ -67,8 +67,8 @@ void write_png(const std::string& path, const Image& image) {
       throw std::runtime_error(path + ": PNG encoding failed: " + error);
     }
     png_init_io(png, file.get());
-    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, color_type, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, color_type,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     for (int y = 0; y < image.height; ++y)
       png_write_row(png, rows.data() + std::size_t(y) * image.width * channels);
@@ -106,11 +106,12 @@ Image read_png(const std::string& path) {
   png_read_info(png, info);
   const int color_type = png_get_color_type(png, info);
   if (png_get_bit_depth(png, info) != 8 ||
-      (color_type != PNG_COLOR_TYPE_RGB && color_type != PNG_COLOR_TYPE_RGBA)) {
+      (color_type != PNG_COLOR_TYPE_RGB && color_type != PNG_COLOR_TYPE_RGBA &&
+       color_type != PNG_COLOR_TYPE_GRAY)) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw std::runtime_error(path + ": only 8-bit RGB and RGBA PNG are read");
+    throw std::runtime_error(path + ": only 8-bit grey, RGB and RGBA PNG are read");
   }
-  const int channels = color_type == PNG_COLOR_TYPE_RGB ? 3 : 4;
+  const int channels = color_type == PNG_COLOR_TYPE_GRAY ? 1 : color_type == PNG_COLOR_TYPE_RGB ? 3 : 4;
   image = Image(int(png_get_image_width(png, info)), int(png_get_image_height(png, info)));
   row.resize(std::size_t(image.width) * channels);
   for (int y = 0; y < image.height; ++y) {
