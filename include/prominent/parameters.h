@@ -91,6 +91,35 @@ enum strength_threshold_t { strength_threshold };
 enum literal_edge_threshold_t { literal_edge_threshold };
 // -- end of field block: the whole chain
 
+// -- enhancement block (prominent_bilateral_filter.h, inverse_curvature_flow.h, enhance_relief.h)
+/// `prominent::Bilateral_filter_kind::prominent` (default, Eq. 7-8) or `::fleishman` (the same filter
+/// without the field term: Fleishman et al. 2003).
+enum filter_kind_t { filter_kind };
+/// sigma_c of the bilateral filter (METHOD.md §6), a `Length`; neighbours within 2 sigma_c by
+/// connectivity; sigma_s = 0.5 sigma_c and sigma_p = 0.4 sigma_c [paper]. Default in enhance_relief.h.
+enum filter_scale_t { filter_scale };
+/// input: a readable vertex map of prominent directions (`Vector_3`, a line field), e.g. from
+/// `compute_prominent_field`; computed (on a pre-smoothed copy) when absent.
+enum prominent_direction_map_t { prominent_direction_map };
+/// tau of the inverse-curvature flow as a `Length`: a vertex moves tau * kappa(s) per iteration, so
+/// `edge_lengths(0.05)` is tau = 0.05 l^2; default in inverse_curvature_flow.h.
+enum flow_step_t { flow_step };
+/// the largest move of one flow iteration, a `Length`; default in inverse_curvature_flow.h.
+enum flow_step_cap_t { flow_step_cap };
+/// the radius of the neighbourhood whose heights over the base bound a vertex in the flow (the stopping
+/// rule), a `Length`; default in inverse_curvature_flow.h.
+enum height_range_radius_t { height_range_radius };
+/// iterations of the bilateral step of `enhance_relief` (0: skip it).
+enum bilateral_iterations_t { bilateral_iterations };
+/// iteration limit of the flow step of `enhance_relief` (0: skip it; `automatic_iterations`: until the
+/// stopping rule ends it).
+enum flow_iterations_t { flow_iterations };
+/// iterations of the Fleishman filter on the copy the field is computed on (`enhance_relief`).
+enum pre_smoothing_iterations_t { pre_smoothing_iterations };
+/// whether moves that would flip a face or create a self-intersection are held back; default true.
+enum do_safety_check_t { do_safety_check };
+// -- end of enhancement block
+
 }  // namespace internal_np
 
 /// A named-parameter chain that starts with a prominent tag; CGAL's own tags continue it.
@@ -215,6 +244,48 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
     return add<internal_np::literal_edge_threshold_t>(k);
   }
   // -- end of field block: the whole chain
+  // -- enhancement block
+  template <typename K>
+  auto filter_kind(const K& k) const {
+    return add<internal_np::filter_kind_t>(k);
+  }
+  template <typename K>
+  auto filter_scale(const K& k) const {
+    return add<internal_np::filter_scale_t>(k);
+  }
+  template <typename K>
+  auto prominent_direction_map(const K& k) const {
+    return add<internal_np::prominent_direction_map_t>(k);
+  }
+  template <typename K>
+  auto flow_step(const K& k) const {
+    return add<internal_np::flow_step_t>(k);
+  }
+  template <typename K>
+  auto flow_step_cap(const K& k) const {
+    return add<internal_np::flow_step_cap_t>(k);
+  }
+  template <typename K>
+  auto height_range_radius(const K& k) const {
+    return add<internal_np::height_range_radius_t>(k);
+  }
+  template <typename K>
+  auto bilateral_iterations(const K& k) const {
+    return add<internal_np::bilateral_iterations_t>(k);
+  }
+  template <typename K>
+  auto flow_iterations(const K& k) const {
+    return add<internal_np::flow_iterations_t>(k);
+  }
+  template <typename K>
+  auto pre_smoothing_iterations(const K& k) const {
+    return add<internal_np::pre_smoothing_iterations_t>(k);
+  }
+  template <typename K>
+  auto do_safety_check(const K& k) const {
+    return add<internal_np::do_safety_check_t>(k);
+  }
+  // -- end of enhancement block
 };
 
 namespace internal {
@@ -266,6 +337,18 @@ inline constexpr internal::Parameter_name<internal_np::residual_threshold_t> res
 inline constexpr internal::Parameter_name<internal_np::strength_threshold_t> strength_threshold{};
 inline constexpr internal::Parameter_name<internal_np::literal_edge_threshold_t> literal_edge_threshold{};
 // -- end of field block: the whole chain
+// -- enhancement block
+inline constexpr internal::Parameter_name<internal_np::filter_kind_t> filter_kind{};
+inline constexpr internal::Parameter_name<internal_np::filter_scale_t> filter_scale{};
+inline constexpr internal::Parameter_name<internal_np::prominent_direction_map_t> prominent_direction_map{};
+inline constexpr internal::Parameter_name<internal_np::flow_step_t> flow_step{};
+inline constexpr internal::Parameter_name<internal_np::flow_step_cap_t> flow_step_cap{};
+inline constexpr internal::Parameter_name<internal_np::height_range_radius_t> height_range_radius{};
+inline constexpr internal::Parameter_name<internal_np::bilateral_iterations_t> bilateral_iterations{};
+inline constexpr internal::Parameter_name<internal_np::flow_iterations_t> flow_iterations{};
+inline constexpr internal::Parameter_name<internal_np::pre_smoothing_iterations_t> pre_smoothing_iterations{};
+inline constexpr internal::Parameter_name<internal_np::do_safety_check_t> do_safety_check{};
+// -- end of enhancement block
 }  // namespace parameters
 
 }  // namespace prominent

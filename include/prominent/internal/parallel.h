@@ -46,6 +46,15 @@ class Thread_local {
     return *single_;
 #endif
   }
+  /// calls `f` on every thread's copy made so far, on the calling thread.
+  template <typename F>
+  void for_each(F&& f) {
+#ifdef CGAL_LINKED_WITH_TBB
+    for (T& copy : storage_) f(copy);
+#else
+    if (single_) f(*single_);
+#endif
+  }
 
  private:
   std::function<T()> make_;

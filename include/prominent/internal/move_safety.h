@@ -1,0 +1,201 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_INTERNAL_MOVE_SAFETY_H
+#define PROMINENT_INTERNAL_MOVE_SAFETY_H
+
+// The safety check of the enhancement steps (METHOD.md §6): a batch of vertex moves (computed all from the
+// old positions, Jacobi style) is applied except where it would flip a face or create a self-intersection,
+// decided with CGAL's exact predicates. A vertex whose move takes part in such a defect is held back (keeps
+// its old position) and the check is repeated around it until no defect remains; the all-old configuration
+// has none, so this terminates. The decisions do not depend on the order of the work, hence not on the
+// number of threads. Connectivity is never touched.
+//
+// Self-intersections are searched between a face and the faces of its 2-ring that share no vertex with it:
+// the moves of one step are a fraction of an edge length, so a new contact can only arise between faces
+// that are that close. Pairs that already intersected before the moves are not new and are ignored.
+
+#include <prominent/internal/flat_mesh.h>
+#include <prominent/internal/parallel.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace prominent::internal {
+
+/// Applies batches of vertex moves to a flat mesh without flipping faces or creating self-intersections.
+template <typename FlatMesh>
+class Move_safety {
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Point = Kernel::Point_3;
+  using Triangle = Kernel::Triangle_3;
+
+ public:
+  /// prepares the candidate face pairs of `flat` (its connectivity; positions are passed to `apply`).
+  Move_safety(const FlatMesh& flat, int threads) : flat_(flat), threads_(threads) { build_pairs(); }
+
+  /// applies the moves `proposed` (new positions, equal to `points` where a vertex does not move) to
+  /// `points`, holding back the vertices whose move would flip a face or create a self-intersection;
+  /// sets `is_held_back[i]` for those and returns how many there were.
+  std::size_t apply(std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& proposed,
+                    std::vector<std::uint8_t>& is_held_back) const {
+    const std::size_t n = flat_.size(), m = flat_.triangles.size();
+    std::vector<std::uint8_t> is_dirty(m, 0);
+    for (Index f = 0; f < m; ++f)
+      for (Index i : flat_.triangles[f])
+        if (proposed[i] != points[i]) is_dirty[f] = 1;
+    std::size_t held = 0;
+    Thread_local<std::vector<Index>> failures([] { return std::vector<Index>(); });
+    for (;;) {
+      parallel_for_each_index(m, threads_, {}, [&](std::size_t f) {
+        std::vector<Index>& failed = failures.local();
+        if (is_dirty[f] && is_flipped(points, proposed, Index(f))) failed.push_back(Index(f));
+        for (Index k = pair_offsets_[f]; k < pair_offsets_[f + 1]; ++k) {
+          const Index g = pairs_[k];
+          if ((is_dirty[f] || is_dirty[g]) && is_new_intersection(points, proposed, Index(f), g)) {
+            failed.push_back(Index(f));
+            failed.push_back(g);
+          }
+        }
+      });
+      std::vector<Index> failed_faces;
+      collect(failures, failed_faces);
+      if (failed_faces.empty()) break;
+      std::fill(is_dirty.begin(), is_dirty.end(), 0);
+      for (Index f : failed_faces)
+        for (Index i : flat_.triangles[f]) {
+          if (proposed[i] == points[i]) continue;
+          proposed[i] = points[i];
+          if (!is_held_back[i]) ++held;
+          is_held_back[i] = 1;
+          for (Index k = flat_.face_offsets[i]; k < flat_.face_offsets[i + 1]; ++k)
+            is_dirty[flat_.vertex_faces[k]] = 1;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) points[i] = proposed[i];
+    return held;
+  }
+
+  /// returns the number of candidate face pairs searched for self-intersections.
+  std::size_t number_of_pairs() const { return pairs_.size(); }
+
+ private:
+  static Point point(const Eigen::Vector3d& p) { return Point(p.x(), p.y(), p.z()); }
+
+  // the failed faces of every thread, merged and sorted so that the outcome does not depend on threads
+  static void collect(Thread_local<std::vector<Index>>& failures, std::vector<Index>& out) {
+    failures.for_each([&](std::vector<Index>& list) {
+      out.insert(out.end(), list.begin(), list.end());
+      list.clear();
+    });
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+
+  // a face flips when its new orientation, against its old normal, differs from the old one (a new
+  // degenerate face counts as flipped); a face degenerate before the move has no normal to flip against.
+  bool is_flipped(const std::vector<Eigen::Vector3d>& old_points, const std::vector<Eigen::Vector3d>& points,
+                  Index f) const {
+    const auto& t = flat_.triangles[f];
+    const Eigen::Vector3d& a = old_points[t[0]];
+    const Eigen::Vector3d normal = (old_points[t[1]] - a).cross(old_points[t[2]] - a);
+    const double length = normal.norm();
+    if (!(length > 0) || !std::isfinite(length)) return false;
+    const Eigen::Vector3d unit = normal / length;
+    const CGAL::Orientation before =
+        CGAL::orientation(point(a), point(old_points[t[1]]), point(old_points[t[2]]), point(a + unit));
+    if (before == CGAL::COPLANAR) return false;
+    const Eigen::Vector3d& a_new = points[t[0]];
+    const CGAL::Orientation after =
+        CGAL::orientation(point(a_new), point(points[t[1]]), point(points[t[2]]), point(a_new + unit));
+    return after != before;
+  }
+
+  static bool boxes_overlap(const std::vector<Eigen::Vector3d>& points, const std::array<Index, 3>& s,
+                            const std::array<Index, 3>& t) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const double s_low = std::min({points[s[0]][axis], points[s[1]][axis], points[s[2]][axis]});
+      const double s_high = std::max({points[s[0]][axis], points[s[1]][axis], points[s[2]][axis]});
+      const double t_low = std::min({points[t[0]][axis], points[t[1]][axis], points[t[2]][axis]});
+      const double t_high = std::max({points[t[0]][axis], points[t[1]][axis], points[t[2]][axis]});
+      if (s_high < t_low || t_high < s_low) return false;
+    }
+    return true;
+  }
+
+  static bool do_intersect(const std::vector<Eigen::Vector3d>& points, const std::array<Index, 3>& s,
+                           const std::array<Index, 3>& t) {
+    if (!boxes_overlap(points, s, t)) return false;
+    const Triangle first(point(points[s[0]]), point(points[s[1]]), point(points[s[2]]));
+    const Triangle second(point(points[t[0]]), point(points[t[1]]), point(points[t[2]]));
+    if (first.is_degenerate() || second.is_degenerate()) return false;
+    return CGAL::do_intersect(first, second);
+  }
+
+  bool is_new_intersection(const std::vector<Eigen::Vector3d>& old_points,
+                           const std::vector<Eigen::Vector3d>& points, Index f, Index g) const {
+    const auto& s = flat_.triangles[f];
+    const auto& t = flat_.triangles[g];
+    return do_intersect(points, s, t) && !do_intersect(old_points, s, t);
+  }
+
+  // for every face f, the faces g > f of its 2-ring (incident to a neighbour of a vertex of f) that share
+  // no vertex with f
+  void build_pairs() {
+    const std::size_t m = flat_.triangles.size();
+    std::vector<std::vector<Index>> blocks((m + block_size - 1) / block_size);
+    std::vector<std::vector<Index>> block_counts(blocks.size());
+    Thread_local<std::vector<Index>> scratch([] { return std::vector<Index>(); });
+    parallel_for_each_index(blocks.size(), threads_, {}, [&](std::size_t b) {
+      std::vector<Index>& candidates = scratch.local();
+      const Index begin = Index(b * block_size), end = Index(std::min(m, (b + 1) * block_size));
+      for (Index f = begin; f < end; ++f) {
+        candidates.clear();
+        const auto& t = flat_.triangles[f];
+        for (Index i : t)
+          for (Index k = flat_.neighbor_offsets[i]; k < flat_.neighbor_offsets[i + 1]; ++k) {
+            const Index w = flat_.neighbors[k];
+            for (Index q = flat_.face_offsets[w]; q < flat_.face_offsets[w + 1]; ++q) {
+              const Index g = flat_.vertex_faces[q];
+              if (g <= f) continue;
+              const auto& u = flat_.triangles[g];
+              bool shares = false;
+              for (Index x : u) shares = shares || x == t[0] || x == t[1] || x == t[2];
+              if (!shares) candidates.push_back(g);
+            }
+          }
+        std::sort(candidates.begin(), candidates.end());
+        candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+        blocks[b].insert(blocks[b].end(), candidates.begin(), candidates.end());
+        block_counts[b].push_back(Index(candidates.size()));
+      }
+    });
+    pair_offsets_.assign(1, 0);
+    pair_offsets_.reserve(m + 1);
+    std::size_t total = 0;
+    for (const auto& block : blocks) total += block.size();
+    pairs_.reserve(total);
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      for (Index count : block_counts[b]) pair_offsets_.push_back(pair_offsets_.back() + count);
+      pairs_.insert(pairs_.end(), blocks[b].begin(), blocks[b].end());
+      std::vector<Index>().swap(blocks[b]);
+    }
+  }
+
+  static constexpr std::size_t block_size = 4096;
+
+  const FlatMesh& flat_;
+  int threads_;
+  std::vector<Index> pair_offsets_, pairs_;
+};
+
+}  // namespace prominent::internal
+
+#endif  // PROMINENT_INTERNAL_MOVE_SAFETY_H

@@ -1,0 +1,314 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_INTERNAL_RELIEF_ENHANCER_H
+#define PROMINENT_INTERNAL_RELIEF_ENHANCER_H
+
+// The two enhancement steps of Kolomenkin et al. (IJCV 2011, §4; METHOD.md §6) on a flat copy of the mesh.
+//
+// Step 1, the prominent bilateral filter (Eq. 7-8): p' = p + delta_p n_p with
+//   delta_p = sum_j W_j h_j / sum_j W_j,  W_j = exp(-d_j^2/2 sc^2) exp(-h_j^2/2 ss^2) exp(-r_j^2/2 sp^2),
+//   d_j = |p_j - p|, h_j = <n_p, p_j - p> (signed: the paper's |.| would inflate the surface at every
+//   step), r_j = <s_p, p_j - p>, over the vertices j != p reached from p through vertices within 2 sc.
+//   Without the r_j factor it is the filter of Fleishman et al. (2003), the baseline.
+// Step 2, the inverse-curvature flow: the surface moves along its normal n_p with speed tau kappa(s_p),
+//   where kappa(s_p) is the normal curvature in the prominent direction (convex rises, concave sinks: the
+//   slope between them steepens). [ours] A flow is defined by its normal speed; its tangential part only
+//   reparametrises the surface. Each vertex therefore moves along its fixed base normal nbar_p, by
+//   tau kappa(s_p) / <n_p, nbar_p> (the same normal speed), capped at `cap`: vertices do not slide along
+//   the surface, and the stopping rule bounds the whole displacement. Stopping rule [paper, Fig. 11]:
+//   before the flow each vertex records the lowest and highest height <nbar_p, q - p> of the vertices q
+//   within a radius; a vertex whose height would leave that range is clamped to the bound and frozen, and
+//   so is a vertex whose normal is nearly perpendicular to its base (a wall: no height to steer).
+// Both are Jacobi iterations: every new position is computed from the old ones, then all are applied
+// through `Move_safety`, so the result does not depend on the number of threads. Normals (area-weighted)
+// and kappa(s) are recomputed at every iteration; s and nbar stay fixed. kappa(s) [ours]: the coefficient
+// of a quadric height fit h = g1 x + g2 y + (A x^2 + 2 B xy + C y^2) / 2 over the 2-ring in the frame
+// (s, n x s, n) of the current normal: kappa(s) = -A, a few flops per neighbour instead of a jet fit.
+
+#include <prominent/enhancement_results.h>
+#include <prominent/internal/flat_mesh.h>
+#include <prominent/internal/move_safety.h>
+#include <prominent/internal/parallel.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace prominent::internal {
+
+/// sigma_s / sigma_c and sigma_p / sigma_c of Eq. 7 [paper].
+constexpr double range_scale_ratio = 0.5;
+constexpr double direction_scale_ratio = 0.4;
+/// the filter's neighbours are within this many sigma_c.
+constexpr double filter_support_in_sigmas = 2;
+/// rings of the quadric fit of kappa(s) in the flow.
+constexpr int curvature_fit_rings = 2;
+/// the quadric fit is ill-conditioned below this reciprocal condition number (coordinates in units of l).
+constexpr double curvature_fit_minimal_rcond = 1e-10;
+/// the flow stops when no vertex moved more than this many l in an iteration.
+constexpr double negligible_flow_step = 1e-3;
+/// the iteration cap of the flow's automatic mode (`flow_iterations(automatic_iterations)`).
+constexpr int automatic_flow_iteration_limit = 200;
+/// a vertex whose normal makes a larger angle than acos(this) (~84 degrees) with its base normal is on a wall
+/// (or folded over its base): it is frozen where it is.
+constexpr double minimal_normal_base_cosine = 0.1;
+/// a direction shorter than this after projection on the tangent plane gives no field term.
+constexpr double minimal_direction_length = 1e-6;
+
+/// the value of an iteration count asking the flow to run until its stopping rule ends it.
+constexpr int automatic_iterations = -1;
+
+/// computes the unit area-weighted normal of every vertex of `flat` (zero where the faces have no area).
+template <typename FlatMesh>
+void compute_vertex_normals(const FlatMesh& flat, int threads, std::vector<Eigen::Vector3d>& normals) {
+  normals.resize(flat.size());
+  parallel_for_each_index(flat.size(), threads, {},
+                          [&](std::size_t i) { normals[i] = area_weighted_vertex_normal(flat, Index(i)); });
+}
+
+/// returns the unit projection of `direction` on the plane of unit normal `normal`, or zero.
+inline Eigen::Vector3d tangent_direction(const Eigen::Vector3d& direction, const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d tangent = direction - direction.dot(normal) * normal;
+  const double length = tangent.norm();
+  return length > minimal_direction_length && std::isfinite(length) ? Eigen::Vector3d(tangent / length)
+                                                                    : Eigen::Vector3d::Zero();
+}
+
+/// Runs the enhancement steps on `flat.points` (the current positions) with the safety check.
+template <typename FlatMesh>
+class Relief_enhancer {
+ public:
+  /// `is_constrained[i]`: vertex i never moves. `is_safe`: hold back moves that flip or self-intersect.
+  Relief_enhancer(FlatMesh& flat, std::vector<std::uint8_t> is_constrained, int threads, bool is_safe,
+                  double median_edge_length)
+      : flat_(flat),
+        is_constrained_(std::move(is_constrained)),
+        threads_(threads),
+        is_safe_(is_safe),
+        l_(median_edge_length),
+        gatherers_([&flat] { return Neighborhood_gatherer(flat.size()); }),
+        neighbors_([] { return std::vector<Index>(); }) {
+    is_constrained_.resize(flat.size(), 0);
+  }
+
+  /// runs `iterations` iterations of the bilateral filter of scale `sigma_c` (mesh units), with the
+  /// field term when `directions` (a line field per vertex) is given, Fleishman's filter otherwise.
+  Bilateral_filter_result filter(int iterations, double sigma_c,
+                                 const std::vector<Eigen::Vector3d>* directions) {
+    Bilateral_filter_result result;
+    result.number_of_vertices = flat_.size();
+    result.median_edge_length = l_;
+    result.filter_scale = sigma_c;
+    const std::vector<Eigen::Vector3d> start = flat_.points;
+    std::vector<std::uint8_t> is_held(flat_.size(), 0);
+    const double radius = filter_support_in_sigmas * sigma_c;
+    const double spatial = 1 / (2 * sigma_c * sigma_c);
+    const double sigma_s = range_scale_ratio * sigma_c, sigma_p = direction_scale_ratio * sigma_c;
+    const double range = 1 / (2 * sigma_s * sigma_s), across = 1 / (2 * sigma_p * sigma_p);
+    std::vector<Eigen::Vector3d> normals, proposed(flat_.size());
+    std::vector<std::size_t> neighbor_counts(flat_.size(), 0);
+    for (int iteration = 0; iteration < iterations; ++iteration) {
+      compute_vertex_normals(flat_, threads_, normals);
+      parallel_for_each_index(flat_.size(), threads_, {}, [&](std::size_t i) {
+        const Eigen::Vector3d& p = flat_.points[i];
+        const Eigen::Vector3d& n = normals[i];
+        proposed[i] = p;
+        if (is_constrained_[i] || n.isZero()) return;
+        const Eigen::Vector3d s =
+            directions ? tangent_direction((*directions)[i], n) : Eigen::Vector3d(Eigen::Vector3d::Zero());
+        std::vector<Index>& neighbors = neighbors_.local();
+        gatherers_.local().gather_ball(flat_, Index(i), radius, neighbors);
+        neighbor_counts[i] = neighbors.size() - 1;
+        double weights = 0, weighted_heights = 0;
+        for (std::size_t k = 1; k < neighbors.size(); ++k) {
+          const Eigen::Vector3d d = flat_.points[neighbors[k]] - p;
+          const double h = n.dot(d), r = s.dot(d);
+          const double w = std::exp(-(d.squaredNorm() * spatial + h * h * range + r * r * across));
+          weights += w;
+          weighted_heights += w * h;
+        }
+        if (weights > 0 && std::isfinite(weighted_heights))
+          proposed[i] = p + (weighted_heights / weights) * n;
+      });
+      apply(proposed, is_held);
+      result.iterations = iteration + 1;
+    }
+    std::size_t total_neighbors = 0;
+    for (std::size_t count : neighbor_counts) total_neighbors += count;
+    result.mean_neighbors = flat_.size() > 0 ? double(total_neighbors) / double(flat_.size()) : 0.;
+    summarize(start, is_held, result.number_of_moved, result.number_of_held_back, result.largest_move);
+    return result;
+  }
+
+  /// runs the inverse-curvature flow with step `tau` (mesh units^2), cap `cap` and the height ranges
+  /// over `radius` (mesh units), for `iterations` iterations (`automatic_iterations`: until the stopping
+  /// rule ends it, at most `automatic_flow_iteration_limit`).
+  Curvature_flow_result flow(int iterations, double tau, double cap, double radius,
+                             const std::vector<Eigen::Vector3d>& directions,
+                             const std::vector<Eigen::Vector3d>& base_normals) {
+    const std::size_t n = flat_.size();
+    Curvature_flow_result result;
+    result.number_of_vertices = n;
+    result.median_edge_length = l_;
+    result.flow_step = tau;
+    result.flow_step_cap = cap;
+    result.height_range_radius = radius;
+    for (std::size_t i = 0; i < n; ++i) result.number_of_free += is_constrained_[i] ? 0 : 1;
+    const int limit = iterations == automatic_iterations ? automatic_flow_iteration_limit : iterations;
+    if (limit <= 0) return result;
+
+    const std::vector<Eigen::Vector3d> start = flat_.points;
+    std::vector<double> lowest(n, 0), highest(n, 0);
+    record_height_ranges(radius, base_normals, lowest, highest);
+    std::vector<std::uint8_t> is_frozen(n, 0), is_clamped(n, 0), is_held(n, 0), is_held_now(n, 0);
+    std::vector<Eigen::Vector3d> normals, proposed(n);
+    while (result.iterations < limit) {
+      compute_vertex_normals(flat_, threads_, normals);
+      parallel_for_each_index(n, threads_, {}, [&](std::size_t i) {
+        proposed[i] = flat_.points[i];
+        is_clamped[i] = 0;
+        if (is_constrained_[i] || is_frozen[i] || normals[i].isZero()) return;
+        const Eigen::Vector3d& normal = normals[i];
+        const Eigen::Vector3d& base = base_normals[i];
+        const double cosine = base.dot(normal);
+        if (!(cosine > minimal_normal_base_cosine)) {  // a wall or a fold over the base: no height to clamp
+          is_clamped[i] = 1;
+          return;
+        }
+        // the normal speed tau kappa(s), realised by a move along the base normal (see the header comment)
+        const double rise =
+            std::clamp(tau * prominent_curvature(Index(i), normal, directions[i]) / cosine, -cap, cap);
+        const double height = base.dot(flat_.points[i] - start[i]);
+        double new_height = height + rise;
+        if (new_height > highest[i] || new_height < lowest[i]) {
+          is_clamped[i] = 1;
+          new_height = new_height > highest[i] ? highest[i] : lowest[i];
+        }
+        proposed[i] = flat_.points[i] + (new_height - height) * base;
+      });
+      const std::vector<Eigen::Vector3d> before = flat_.points;
+      std::fill(is_held_now.begin(), is_held_now.end(), 0);
+      apply(proposed, is_held_now);
+      ++result.iterations;
+      double largest = 0;
+      std::size_t frozen = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (is_held_now[i]) is_held[i] = 1;
+        if (is_clamped[i] && !is_held_now[i]) is_frozen[i] = 1;
+        frozen += is_frozen[i];
+        largest = std::max(largest, (flat_.points[i] - before[i]).norm());
+      }
+      result.number_of_frozen = frozen;
+      result.largest_step = std::max(result.largest_step, largest);
+      if (frozen == result.number_of_free) {
+        result.stop_reason = Flow_stop_reason::all_frozen;
+        break;
+      }
+      if (largest < negligible_flow_step * l_) {
+        result.stop_reason = Flow_stop_reason::negligible_steps;
+        break;
+      }
+      result.stop_reason = Flow_stop_reason::iteration_limit;
+    }
+    result.frozen_fraction =
+        result.number_of_free > 0 ? double(result.number_of_frozen) / double(result.number_of_free) : 0.;
+    std::size_t moved = 0;
+    summarize(start, is_held, moved, result.number_of_held_back, result.largest_move);
+    return result;
+  }
+
+  /// returns the number of vertices held back by the safety check so far, in any step.
+  std::size_t number_of_held_back() const {
+    std::size_t count = 0;
+    for (std::uint8_t held : ever_held_) count += held;
+    return count;
+  }
+
+ private:
+  // applies the proposed positions, through the safety check when it is on
+  void apply(std::vector<Eigen::Vector3d>& proposed, std::vector<std::uint8_t>& is_held) {
+    if (!is_safe_) {
+      flat_.points.swap(proposed);
+      proposed = flat_.points;
+      return;
+    }
+    if (!safety_) safety_.emplace(flat_, threads_);
+    safety_->apply(flat_.points, proposed, is_held);
+    ever_held_.resize(flat_.size(), 0);
+    for (std::size_t i = 0; i < flat_.size(); ++i) ever_held_[i] |= is_held[i];
+  }
+
+  void summarize(const std::vector<Eigen::Vector3d>& start, const std::vector<std::uint8_t>& is_held,
+                 std::size_t& moved, std::size_t& held, double& largest_move) const {
+    moved = held = 0;
+    largest_move = 0;
+    for (std::size_t i = 0; i < flat_.size(); ++i) {
+      const double distance = (flat_.points[i] - start[i]).norm();
+      moved += distance > 0 ? 1 : 0;
+      held += is_held[i];
+      largest_move = std::max(largest_move, distance);
+    }
+  }
+
+  // the heights <nbar_p, q - p> of the vertices q reached through vertices within `radius` of p
+  void record_height_ranges(double radius, const std::vector<Eigen::Vector3d>& base_normals,
+                            std::vector<double>& lowest, std::vector<double>& highest) {
+    parallel_for_each_index(flat_.size(), threads_, {}, [&](std::size_t i) {
+      std::vector<Index>& neighbors = neighbors_.local();
+      gatherers_.local().gather_ball(flat_, Index(i), radius, neighbors);
+      double low = 0, high = 0;
+      for (Index j : neighbors) {
+        const double h = base_normals[i].dot(flat_.points[j] - flat_.points[i]);
+        low = std::min(low, h);
+        high = std::max(high, h);
+      }
+      lowest[i] = low;
+      highest[i] = high;
+    });
+  }
+
+  // kappa(s) of vertex i by the quadric fit over its 2-ring (see the header comment); 0 if it fails
+  double prominent_curvature(Index i, const Eigen::Vector3d& normal, const Eigen::Vector3d& direction) {
+    const Eigen::Vector3d s = tangent_direction(direction, normal);
+    if (s.isZero()) return 0;
+    const Eigen::Vector3d t = normal.cross(s);
+    std::vector<Index>& ring = neighbors_.local();
+    gatherers_.local().gather_rings(flat_, i, curvature_fit_rings, ring);
+    if (ring.size() < 6) return 0;
+    Eigen::Matrix<double, 5, 5> normal_matrix = Eigen::Matrix<double, 5, 5>::Zero();
+    Eigen::Matrix<double, 5, 1> right = Eigen::Matrix<double, 5, 1>::Zero();
+    const double scale = 1 / l_;
+    for (std::size_t k = 1; k < ring.size(); ++k) {
+      const Eigen::Vector3d d = (flat_.points[ring[k]] - flat_.points[i]) * scale;
+      const double x = d.dot(s), y = d.dot(t), h = d.dot(normal);
+      Eigen::Matrix<double, 5, 1> row;
+      row << x, y, 0.5 * x * x, x * y, 0.5 * y * y;
+      normal_matrix.selfadjointView<Eigen::Lower>().rankUpdate(row);
+      right += h * row;
+    }
+    const Eigen::LDLT<Eigen::Matrix<double, 5, 5>, Eigen::Lower> solver(normal_matrix);
+    if (solver.info() != Eigen::Success || !(solver.rcond() > curvature_fit_minimal_rcond)) return 0;
+    const Eigen::Matrix<double, 5, 1> coefficients = solver.solve(right);
+    const double curvature = -coefficients[2] * scale;
+    return std::isfinite(curvature) ? curvature : 0.;
+  }
+
+  FlatMesh& flat_;
+  std::vector<std::uint8_t> is_constrained_;
+  int threads_;
+  bool is_safe_;
+  double l_;
+  Thread_local<Neighborhood_gatherer> gatherers_;
+  Thread_local<std::vector<Index>> neighbors_;
+  std::optional<Move_safety<FlatMesh>> safety_;
+  std::vector<std::uint8_t> ever_held_;
+};
+
+}  // namespace prominent::internal
+
+#endif  // PROMINENT_INTERNAL_RELIEF_ENHANCER_H
