@@ -16,64 +16,12 @@ namespace prominent::cli {
 
 namespace {
 
-struct Field_options {
+struct Field_command_options {
   std::string input;
   std::string output;
-  surface_mesh::Field_settings settings;  ///< the library's defaults; the lengths are set from the text below
-  std::string base_scale, fit_radius, strength_threshold;
-  std::string representation, solver;  ///< names, keys of `representation_names` and `solver_names`
+  Field_options field;
   Common_options common;
 };
-
-const std::map<std::string, Field_representation> representation_names{
-    {"line", Field_representation::line}, {"vector", Field_representation::vector}};
-const std::map<std::string, Field_solver> solver_names{{"cg", Field_solver::conjugate_gradient},
-                                                       {"direct", Field_solver::direct}};
-
-/// returns a CLI11 validator accepting a finite number in [low, high] (NaN and infinities slip through
-/// CLI11's own range checks).
-CLI::Validator finite_number_in(double low, double high) {
-  std::ostringstream text;
-  text << "[" << low << ", ";
-  if (std::isinf(high))
-    text << "inf)";
-  else
-    text << high << "]";
-  const std::string range = text.str();
-  return CLI::Validator(
-      [low, high, range](std::string& text) -> std::string {
-        double value = 0;
-        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value < low || value > high)
-          return "expected a finite number in " + range + ", got '" + text + "'";
-        return {};
-      },
-      "NUMBER in " + range, "finite number");
-}
-
-constexpr double unbounded = std::numeric_limits<double>::infinity();
-
-/// returns the name of `value` in `names`.
-template <typename Value>
-std::string name_of(const std::map<std::string, Value>& names, Value value) {
-  for (const auto& [name, v] : names)
-    if (v == value) return name;
-  return "?";
-}
-
-/// returns `length` as the command line writes it: "6l" or "0.25".
-std::string length_text(const Length& length) {
-  std::ostringstream out;
-  out << length.value << (length.is_relative ? "l" : "");
-  return out.str();
-}
-
-/// returns `count` as a percentage of `total`, e.g. "12.5%".
-std::string percent(std::size_t count, std::size_t total) {
-  std::ostringstream out;
-  out.precision(3);
-  out << (total > 0 ? 100. * double(count) / double(total) : 0.) << "%";
-  return out.str();
-}
 
 /// returns the output columns, exactly the documented properties of `prominent field`, in their order.
 io::Vertex_table make_table(const surface_mesh::Field_values& values) {
@@ -109,93 +57,12 @@ io::Vertex_table make_table(const surface_mesh::Field_values& values) {
   return table;
 }
 
-/// prints the resolved parameters of the chain.
-void print_parameters(const Messages& messages, const surface_mesh::Field_settings& settings,
-                      const Prominent_field_result& result) {
-  const double l = result.median_edge_length;
-  std::ostringstream line;
-  line.precision(6);
-  line << "median edge length l = " << l;
-  messages.print(line.str());
-  messages.print("jets: degree " + std::to_string(result.differential_quantities.jet_degree) + ", " +
-                 std::to_string(result.differential_quantities.neighborhood_rings) + " rings");
-  messages.print("base scale sigma_b = " + describe_length(settings.base_scale, l));
-  messages.print("fit radius R = " + describe_length(settings.fit_radius, l));
-  line.str("");
-  line << "curvature threshold c_kappa / l = " << result.curvature_threshold << " (c_kappa "
-       << settings.curvature_threshold << ")";
-  messages.print(line.str());
-  if (settings.literal_edge_threshold > 0) {
-    line.str("");
-    line << "step test: absolute residual below theta / l = " << settings.literal_edge_threshold / l
-         << " (theta " << settings.literal_edge_threshold << ", the paper's literal test)";
-    messages.print(line.str());
-  } else {
-    line.str("");
-    line << "step test: relative residual below " << result.residual_threshold;
-    messages.print(line.str());
-  }
-  messages.print("  and step strength above " + describe_length(settings.strength_threshold, l));
-  line.str("");
-  line << "field: " << name_of(representation_names, settings.representation)
-       << (settings.representation == Field_representation::line ? " field (doubled angle)"
-                                                                 : " field (single angle)")
-       << ", solver " << name_of(solver_names, settings.solver) << ", ";
-  if (settings.constraint_weight > 0)
-    line << "soft constraints, weight " << settings.constraint_weight;
-  else
-    line << "hard constraints";
-  messages.print(line.str());
-}
-
-/// prints what the chain did: the branches of Eq. 2 and Eq. 4, the solve, and what went wrong where.
-void print_summary(const Messages& messages, const Prominent_field_result& result) {
-  const std::size_t n = result.number_of_vertices;
-  const auto& a = result.alpha_branches;
-  const auto& b = result.beta_branches;
-  messages.print("Eq. 2 (alpha): low curvature " + percent(a[0], n) + ", ratio |k| < 2 " + percent(a[1], n) +
-                 ", ratio |k| > 4 " + percent(a[2], n) + ", blend " + percent(a[3], n));
-  messages.print("Eq. 4 (beta): beta = 1 on " + percent(n - b[0], n) + " (ridge or valley " +
-                 percent(b[1], n) + ", step edge " + percent(b[2], n) + ", both " + percent(b[3], n) + ")");
-  const Smooth_field_result& field = result.field;
-  std::ostringstream line;
-  line.precision(3);
-  line << "field solve: " << (field.is_solved ? "converged" : "FAILED") << ", relative residual "
-       << field.relative_residual << ", " << field.iterations << " iterations, "
-       << field.number_of_constrained << " constrained and " << field.number_of_free << " free vertices";
-  messages.print(line.str());
-
-  std::vector<std::string> warnings;
-  auto warn = [&](std::size_t count, const std::string& what) {
-    if (count > 0) warnings.push_back(std::to_string(count) + " " + what);
-  };
-  const auto& dq = result.differential_quantities;
-  warn(dq.number_of_fallbacks, "vertices without a jet fit (1-ring normal, zero curvature)");
-  warn(dq.number_of_ill_conditioned, "ill-conditioned jet fits");
-  warn(result.base_normals.number_of_degenerate, "vertices whose base normal is their vertex normal");
-  warn(result.relief_directions.number_of_failures, "vertices without a height image fit");
-  warn(result.relief_directions.number_of_projected,
-       "vertices at ~90 degrees from their base (relief direction projected)");
-  warn(field.number_of_unconstrained_components,
-       "connected components without any feature (field pulled towards r)");
-  warn(field.number_of_vanishing, "free vertices where the field vanishes (r kept)");
-  warn(field.number_of_degenerate_corners, "degenerate triangle corners (cotangent dropped)");
-  for (const std::string& warning : warnings) messages.print("  warning: " + warning);
-}
-
 /// runs the subcommand.
-int run_field(const Field_options& options) {
+int run_field(const Field_command_options& options) {
   check_output_path(options.output, options.input, {".ply"});
   const Messages messages(options.common.is_quiet);
   const Thread_limit thread_limit(options.common.threads);
-  surface_mesh::Field_settings settings = options.settings;
-  if (!options.base_scale.empty()) settings.base_scale = parse_length(options.base_scale);
-  if (!options.fit_radius.empty()) settings.fit_radius = parse_length(options.fit_radius);
-  if (!options.strength_threshold.empty())
-    settings.strength_threshold = parse_length(options.strength_threshold);
-  if (!options.representation.empty())
-    settings.representation = representation_names.at(options.representation);
-  if (!options.solver.empty()) settings.solver = solver_names.at(options.solver);
+  surface_mesh::Field_settings settings = resolve_field_options(options.field);
   settings.threads = options.common.threads;
 
   const auto read_start = std::chrono::steady_clock::now();
@@ -215,8 +82,8 @@ int run_field(const Field_options& options) {
     throw std::runtime_error("the field has " + std::to_string(values.prominent_directions.size()) +
                              " values for " + std::to_string(loaded.mesh.number_of_vertices()) + " vertices");
 
-  print_parameters(messages, settings, result);
-  print_summary(messages, result);
+  print_field_parameters(messages, settings, result);
+  print_field_summary(messages, result);
   if (!result.is_solved) {
     std::ostringstream error;
     error.precision(3);
@@ -250,8 +117,7 @@ int run_field(const Field_options& options) {
 }  // namespace
 
 Command add_field_command(CLI::App& app) {
-  auto options = std::make_shared<Field_options>();
-  surface_mesh::Field_settings& settings = options->settings;
+  auto options = std::make_shared<Field_command_options>();
   CLI::App* command = app.add_subcommand(
       "field", "compute the prominent field and the quantities it is built from (binary PLY output)");
   command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
@@ -259,61 +125,7 @@ Command add_field_command(CLI::App& app) {
       ->add_option("-o,--output", options->output,
                    "output .ply with the quantities as float vertex properties")
       ->required();
-  command->add_option("--rings", settings.rings, "k-ring neighbourhood of the jet fit")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  command->add_option("--degree", settings.degree, "degree of the fitted jet")
-      ->check(CLI::Range(2, 4))
-      ->capture_default_str();
-  command
-      ->add_option("--base-scale", options->base_scale,
-                   "Gaussian scale sigma_b of the base normals: a length, or a multiple of the median edge "
-                   "length (6l)")
-      ->check(length_validator())
-      ->default_str(length_text(settings.base_scale));
-  command
-      ->add_option("--fit-radius", options->fit_radius,
-                   "radius R of the local height image and step-edge fit: a length or a multiple of l")
-      ->check(length_validator())
-      ->default_str(length_text(settings.fit_radius));
-  command
-      ->add_option("--curvature-threshold", settings.curvature_threshold,
-                   "c_kappa: principal curvatures below c_kappa / l count as flat (Eq. 2, 4)")
-      ->check(finite_number_in(0, unbounded))
-      ->capture_default_str();
-  command
-      ->add_option("--residual-threshold", settings.residual_threshold,
-                   "the step-edge test passes below this relative residual, in [0, 1] (Eq. 4)")
-      ->check(finite_number_in(0, 1))
-      ->capture_default_str();
-  command
-      ->add_option(
-          "--strength-threshold", options->strength_threshold,
-          "the step-edge test also needs a step strength (height variation of the fitted step) above "
-          "this: a length or a multiple of l")
-      ->check(length_validator())
-      ->default_str(length_text(settings.strength_threshold));
-  command
-      ->add_option("--literal-edge-threshold", settings.literal_edge_threshold,
-                   "the paper's step test instead: absolute residual below theta / l with theta this value "
-                   "(0: off)")
-      ->check(finite_number_in(0, unbounded))
-      ->capture_default_str();
-  command
-      ->add_option("--constraint-weight", settings.constraint_weight,
-                   "0: features keep their direction exactly; > 0: soft constraints of this weight")
-      ->check(finite_number_in(0, unbounded))
-      ->capture_default_str();
-  command
-      ->add_option("--representation", options->representation,
-                   "line: doubled-angle line field; vector: the paper's single-angle field")
-      ->check(CLI::IsMember(representation_names))
-      ->default_str(name_of(representation_names, settings.representation));
-  command
-      ->add_option("--solver", options->solver,
-                   "cg: multigrid-preconditioned conjugate gradient; direct: sparse LDLT factorisation")
-      ->check(CLI::IsMember(solver_names))
-      ->default_str(name_of(solver_names, settings.solver));
+  add_field_options(*command, options->field);
   add_common_options(*command, options->common);
   return Command{command, [options] { return run_field(*options); }};
 }

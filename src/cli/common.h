@@ -8,11 +8,14 @@
 
 #include <prominent/io/mesh_io.h>
 #include <prominent/length.h>
+#include <prominent/surface_mesh/compute_field.h>
 
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <functional>
+#include <limits>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -42,6 +45,8 @@ Command add_info_command(CLI::App& app);
 Command add_curvature_command(CLI::App& app);
 /// registers `prominent field`.
 Command add_field_command(CLI::App& app);
+/// registers `prominent enhance`.
+Command add_enhance_command(CLI::App& app);
 
 /// Options every mesh-processing subcommand takes.
 struct Common_options {
@@ -59,6 +64,37 @@ Length parse_length(const std::string& text);
 /// returns `length` resolved against the mesh scale `l`, written as "0.0123 (2.5 l)".
 std::string describe_length(const Length& length, double l);
 
+/// returns a CLI11 validator accepting a finite number in [low, high] (NaN and infinities slip through
+/// CLI11's own range checks).
+CLI::Validator finite_number_in(double low, double high);
+inline constexpr double unbounded = std::numeric_limits<double>::infinity();
+
+/// returns the name of `value` in `names`.
+template <typename Value>
+std::string name_of(const std::map<std::string, Value>& names, Value value) {
+  for (const auto& [name, v] : names)
+    if (v == value) return name;
+  return "?";
+}
+
+/// returns `length` as the command line writes it: "6l" or "0.25".
+std::string length_text(const Length& length);
+/// returns `count` as a percentage of `total`, e.g. "12.5%".
+std::string percent(std::size_t count, std::size_t total);
+
+/// The options of the prominent field chain, shared by the subcommands that compute the field.
+struct Field_options {
+  surface_mesh::Field_settings settings;  ///< the library's defaults; the lengths are set from the text below
+  std::string base_scale, fit_radius, strength_threshold;
+  std::string representation, solver;  ///< names, keys of `representation_names` and `solver_names`
+};
+extern const std::map<std::string, Field_representation> representation_names;
+extern const std::map<std::string, Field_solver> solver_names;
+
+/// adds the field chain's options (--rings ... --solver) to `command`.
+void add_field_options(CLI::App& command, Field_options& options);
+/// returns the field settings with the lengths and names of `options` resolved.
+surface_mesh::Field_settings resolve_field_options(const Field_options& options);
 /// throws `Usage_error` unless `output` has one of `extensions` and is not the file `input`.
 void check_output_path(const std::string& output, const std::string& input,
                        const std::vector<std::string>& extensions);
@@ -113,6 +149,12 @@ struct Loaded_mesh {
 
 /// reads `path`, telling on stderr what was read and repaired (and that vertex order changed, if it did).
 Loaded_mesh load_mesh(const std::string& path, const Messages& messages);
+
+/// prints the resolved parameters of the field chain.
+void print_field_parameters(const Messages& messages, const surface_mesh::Field_settings& settings,
+                            const Prominent_field_result& result);
+/// prints what the field chain did: the branches of Eq. 2 and Eq. 4, the solve, and what went wrong where.
+void print_field_summary(const Messages& messages, const Prominent_field_result& result);
 
 /// returns the seconds elapsed since `start`.
 double seconds_since(std::chrono::steady_clock::time_point start);

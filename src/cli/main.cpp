@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1, 1);
   app.set_version_flag("--version", "prominent 0.1.0");
   const std::vector<Command> commands{add_info_command(app), add_curvature_command(app),
-                                      add_field_command(app)};
+                                      add_field_command(app), add_enhance_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -1,0 +1,260 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// `prominent enhance MESH -o OUT.{ply,off,obj,stl}`: relief enhancement (paper §4, METHOD.md §6): the
+// prominent bilateral filter, then the inverse-curvature flow with its stopping rule. The output keeps the
+// vertex order and the faces of the mesh read.
+
+#include "common.h"
+
+#include <prominent/surface_mesh/enhance.h>
+
+#include <algorithm>
+#include <charconv>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace prominent::cli {
+
+namespace {
+
+struct Enhance_options {
+  std::string input;
+  std::string output;
+  Field_options field;
+  surface_mesh::Enhance_settings settings;  ///< the library's defaults; lengths and names set from the text
+  std::string filter_scale, flow_step, flow_step_cap, height_range_radius;
+  std::string flow_iterations = "auto";
+  std::string steps = "bilateral,flow";
+  std::string filter;  ///< a key of `filter_names`
+  Common_options common;
+};
+
+const std::map<std::string, Bilateral_filter_kind> filter_names{
+    {"prominent", Bilateral_filter_kind::prominent}, {"fleishman", Bilateral_filter_kind::fleishman}};
+
+const std::map<Flow_stop_reason, std::string> stop_reason_texts{
+    {Flow_stop_reason::not_run, "not run"},
+    {Flow_stop_reason::all_frozen, "every vertex frozen at its height bound"},
+    {Flow_stop_reason::negligible_steps, "negligible steps"},
+    {Flow_stop_reason::iteration_limit, "iteration limit"}};
+
+/// returns the flow's iteration limit from "auto" or a non-negative integer; throws `Usage_error`.
+int parse_flow_iterations(const std::string& text) {
+  if (text == "auto") return internal::automatic_iterations;
+  int value = -1;
+  const char* last = text.data() + text.size();
+  const auto [end, error] = std::from_chars(text.data(), last, value);
+  if (text.empty() || error != std::errc() || end != last || value < 0)
+    throw Usage_error("invalid --flow-iterations '" + text + "': expected auto or a non-negative integer");
+  return value;
+}
+
+/// returns which steps "bilateral,flow" (any non-empty subset, any order) asks for; throws `Usage_error`.
+std::pair<bool, bool> parse_steps(const std::string& text) {
+  bool bilateral = false, flow = false;
+  std::stringstream list(text);
+  std::string step;
+  while (std::getline(list, step, ',')) {
+    if (step.empty()) continue;
+    if (step == "bilateral")
+      bilateral = true;
+    else if (step == "flow")
+      flow = true;
+    else
+      throw Usage_error("invalid --steps '" + text + "': expected a comma-separated list of bilateral, flow");
+  }
+  if (!bilateral && !flow) throw Usage_error("invalid --steps '" + text + "': no step given");
+  return {bilateral, flow};
+}
+
+/// prints the resolved parameters of the enhancement.
+void print_parameters(const Messages& messages, const surface_mesh::Enhance_settings& settings, double l) {
+  std::ostringstream line;
+  line.precision(6);
+  line << "median edge length l = " << l;
+  messages.print(line.str());
+  if (settings.bilateral_iterations > 0)
+    messages.print("step 1: " + name_of(filter_names, settings.filter) +
+                   " bilateral filter, sigma_c = " + describe_length(settings.filter_scale, l) + ", " +
+                   std::to_string(settings.bilateral_iterations) + " iterations");
+  else
+    messages.print("step 1: bilateral filter skipped");
+  if (settings.flow_iterations != 0) {
+    line.str("");
+    line << "step 2: inverse-curvature flow, tau = " << settings.flow_step.resolve(l) * l << " ("
+         << settings.flow_step.resolve(l) / l << " l^2), step cap "
+         << describe_length(settings.flow_step_cap, l) << ", height ranges within "
+         << describe_length(settings.height_range_radius, l) << ", ";
+    if (settings.flow_iterations == internal::automatic_iterations)
+      line << "iterations until the stopping rule (at most " << internal::automatic_flow_iteration_limit
+           << ")";
+    else
+      line << "at most " << settings.flow_iterations << " iterations";
+    messages.print(line.str());
+  } else {
+    messages.print("step 2: flow skipped");
+  }
+}
+
+/// prints what the steps did.
+void print_summary(const Messages& messages, const Enhancement_result& result) {
+  const double l = result.median_edge_length;
+  std::ostringstream line;
+  line.precision(3);
+  const Bilateral_filter_result& bilateral = result.bilateral;
+  if (bilateral.iterations > 0) {
+    line << "bilateral: " << bilateral.iterations << " iterations, " << bilateral.mean_neighbors
+         << " neighbours per vertex, largest move " << bilateral.largest_move / l << " l, "
+         << bilateral.number_of_held_back << " vertices held back";
+    messages.print(line.str());
+  }
+  const Curvature_flow_result& flow = result.flow;
+  if (flow.stop_reason != Flow_stop_reason::not_run) {
+    line.str("");
+    line << "flow: " << flow.iterations << " iterations (stopped: " << stop_reason_texts.at(flow.stop_reason)
+         << "), frozen " << percent(flow.number_of_frozen, flow.number_of_free)
+         << " of the free vertices, largest step " << flow.largest_step / l << " l, largest move "
+         << flow.largest_move / l << " l, " << flow.number_of_held_back << " vertices held back";
+    messages.print(line.str());
+  }
+  line.str("");
+  line << "safety check: " << result.number_of_held_back
+       << " vertices held back (a move would have flipped a face or created a self-intersection)";
+  messages.print(line.str());
+  line.str("");
+  line << "largest move of a vertex: " << result.largest_move / l << " l (" << result.largest_move << ")";
+  messages.print(line.str());
+}
+
+/// runs the subcommand.
+int run_enhance(const Enhance_options& options) {
+  check_output_path(options.output, options.input, {".ply", ".off", ".obj", ".stl"});
+  const Messages messages(options.common.is_quiet);
+  const Thread_limit thread_limit(options.common.threads);
+  surface_mesh::Enhance_settings settings = options.settings;
+  settings.field = resolve_field_options(options.field);
+  if (!options.filter_scale.empty()) settings.filter_scale = parse_length(options.filter_scale);
+  if (!options.flow_step.empty()) settings.flow_step = parse_length(options.flow_step);
+  if (!options.flow_step_cap.empty()) settings.flow_step_cap = parse_length(options.flow_step_cap);
+  if (!options.height_range_radius.empty())
+    settings.height_range_radius = parse_length(options.height_range_radius);
+  if (!options.filter.empty()) settings.filter = filter_names.at(options.filter);
+  settings.flow_iterations = parse_flow_iterations(options.flow_iterations);
+  const auto [has_bilateral, has_flow] = parse_steps(options.steps);
+  if (!has_bilateral) settings.bilateral_iterations = 0;
+  if (!has_flow) settings.flow_iterations = 0;
+  settings.threads = options.common.threads;
+
+  const auto read_start = std::chrono::steady_clock::now();
+  Loaded_mesh loaded = load_mesh(options.input, messages);
+  const double read_seconds = seconds_since(read_start);
+  if (loaded.mesh.number_of_faces() == 0) throw std::runtime_error(options.input + ": the mesh has no faces");
+
+  Enhancement_result result;
+  const auto start = std::chrono::steady_clock::now();
+  {
+    const Progress progress("enhancing", messages.shows_progress());
+    result = surface_mesh::enhance(loaded.mesh, settings);
+  }
+  const double seconds = seconds_since(start);
+  if (!(result.median_edge_length > 0))
+    throw std::runtime_error(options.input + ": the median edge length is zero");
+
+  print_parameters(messages, settings, result.median_edge_length);
+  if (result.is_field_computed) {
+    messages.print("field (computed once on a copy pre-smoothed by " +
+                   std::to_string(settings.pre_smoothing_iterations) + " Fleishman iterations):");
+    print_field_parameters(messages, settings.field, result.field);
+    print_field_summary(messages, result.field);
+    if (!result.field.is_solved) {
+      std::ostringstream error;
+      error.precision(3);
+      error << options.input << ": the field solve failed (relative residual "
+            << result.field.field.relative_residual << " after " << result.field.field.iterations
+            << " iterations)";
+      if (settings.field.solver == Field_solver::conjugate_gradient) error << "; try --solver direct";
+      throw std::runtime_error(error.str());
+    }
+  }
+  print_summary(messages, result);
+
+  const auto write_start = std::chrono::steady_clock::now();
+  io::write_mesh(options.output, loaded.mesh, {}, io::Write_options{options.input});
+  const double write_seconds = seconds_since(write_start);
+
+  std::ostringstream timings;
+  timings.precision(3);
+  timings << "timings: read " << read_seconds << " s, field " << result.field_seconds << " s, bilateral "
+          << result.bilateral_seconds << " s, flow " << result.flow_seconds << " s, write " << write_seconds
+          << " s";
+  messages.print(timings.str());
+  if (!loaded.attributes.columns.empty() || !loaded.attributes.colors.empty())
+    messages.print("note: the input's own vertex properties are not carried over");
+  std::ostringstream summary;
+  summary.precision(3);
+  summary << "enhance: " << result.number_of_vertices << " vertices in " << seconds << " s; wrote "
+          << options.output;
+  messages.print(summary.str());
+  return exit_success;
+}
+
+}  // namespace
+
+Command add_enhance_command(CLI::App& app) {
+  auto options = std::make_shared<Enhance_options>();
+  surface_mesh::Enhance_settings& settings = options->settings;
+  CLI::App* command = app.add_subcommand(
+      "enhance", "enhance a relief: prominent bilateral filter, then inverse-curvature flow (mesh output)");
+  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
+  command
+      ->add_option("-o,--output", options->output,
+                   "output mesh (.ply, .off, .obj, .stl), same vertices and faces")
+      ->required();
+  command
+      ->add_option("--sigma-c", options->filter_scale,
+                   "spatial scale sigma_c of the bilateral filter: a length or a multiple of l")
+      ->check(length_validator())
+      ->default_str(length_text(settings.filter_scale));
+  command
+      ->add_option("--bilateral-iterations", settings.bilateral_iterations,
+                   "iterations of the bilateral filter")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  command
+      ->add_option(
+          "--flow-iterations", options->flow_iterations,
+          "iteration limit of the flow, or auto: until every vertex is frozen or the steps are negligible")
+      ->capture_default_str();
+  command->add_option("--steps", options->steps, "the steps to run: bilateral, flow or both")
+      ->capture_default_str();
+  command
+      ->add_option("--filter", options->filter,
+                   "prominent: the field-guided filter (Eq. 7-8); fleishman: the same without the field term")
+      ->check(CLI::IsMember(filter_names))
+      ->default_str(name_of(filter_names, settings.filter));
+  command
+      ->add_option("--pre-smoothing", settings.pre_smoothing_iterations,
+                   "Fleishman iterations on the copy the field is computed on")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  command
+      ->add_option("--flow-step", options->flow_step,
+                   "tau of the flow as a length per unit curvature times l: 0.05l is tau = 0.05 l^2")
+      ->check(length_validator())
+      ->default_str(length_text(settings.flow_step));
+  command
+      ->add_option("--flow-cap", options->flow_step_cap,
+                   "largest move of one flow iteration: a length or a multiple of l")
+      ->check(length_validator())
+      ->default_str(length_text(settings.flow_step_cap));
+  command
+      ->add_option("--height-radius", options->height_range_radius,
+                   "radius of the neighbourhood whose heights bound each vertex in the flow")
+      ->check(length_validator())
+      ->default_str(length_text(settings.height_range_radius));
+  add_field_options(*command, options->field);
+  add_common_options(*command, options->common);
+  return Command{command, [options] { return run_enhance(*options); }};
+}
+
+}  // namespace prominent::cli
