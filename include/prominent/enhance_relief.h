@@ -66,7 +66,10 @@ class Relief_enhancement {
     const bool needs_directions =
         flow.iterations != 0 || (bilateral_iterations > 0 && kind == Bilateral_filter_kind::prominent);
     std::vector<Eigen::Vector3d> directions, base_normals;
+    std::vector<double> betas;
     auto start = Clock::now();
+    if constexpr (has_parameter<NamedParameters, internal_np::beta_map_t>())
+      betas = read_scalars(flat, get_parameter(np, internal_np::beta_map));
     if constexpr (has_parameter<NamedParameters, internal_np::prominent_direction_map_t>())
       directions = read_vectors(flat, get_parameter(np, internal_np::prominent_direction_map));
     if constexpr (has_parameter<NamedParameters, internal_np::base_normal_map_t>())
@@ -76,7 +79,10 @@ class Relief_enhancement {
                                                                       pre_smoothing, threads, l, np);
       result.is_field_computed = true;
       result.field = field.result;
-      if (directions.empty()) directions = std::move(field.directions);
+      if (directions.empty()) {
+        directions = std::move(field.directions);
+        if (betas.empty()) betas = std::move(field.betas);
+      }
       if (base_normals.empty()) base_normals = std::move(field.base_normals);
     }
     result.field_seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -87,7 +93,8 @@ class Relief_enhancement {
                                        kind == Bilateral_filter_kind::prominent ? &directions : nullptr);
     result.bilateral_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     start = Clock::now();
-    result.flow = enhancer.flow(flow.iterations, flow.tau, flow.cap, flow.radius, directions, base_normals);
+    result.flow = enhancer.flow(flow.iterations, flow.tau, flow.cap, flow.radius, directions, base_normals,
+                                betas.empty() ? nullptr : &betas);
     result.flow_seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
     result.number_of_held_back = enhancer.number_of_held_back();
@@ -106,16 +113,16 @@ class Relief_enhancement {
 /// enhances the relief of `tmesh` (paper §4, METHOD.md §6): computes the prominent field once on a copy
 /// pre-smoothed by Fleishman's filter, smooths the mesh with the prominent bilateral filter (step 1, see
 /// `prominent_bilateral_filter`), then steepens it with the inverse-curvature flow and its stopping rule
-/// (step 2, see `inverse_curvature_flow`). Positions are written through the vertex point map; vertex order
-/// and connectivity never change. Moves that would flip a face or create a self-intersection (CGAL's exact
-/// predicates) are held back and counted.
-/// \tparam TriangleMesh a model of `FaceListGraph`; triangles only
-/// \param np accepts `vertex_point_map` (read and written), `geom_traits`, `filter_kind`, `filter_scale`,
+/// (step 2, on the features of the field, see `inverse_curvature_flow`). Positions are written through the
+/// vertex point map; vertex order and connectivity never change. Moves that would flip a face or create a
+/// self-intersection (CGAL's exact predicates) are held back and counted. \tparam TriangleMesh a model of
+/// `FaceListGraph`; triangles only \param np accepts `vertex_point_map` (read and written), `geom_traits`,
+/// `filter_kind`, `filter_scale`,
 ///        `bilateral_iterations` (0 skips step 1), `flow_iterations` (0 skips step 2;
 ///        `automatic_iterations` runs it until its stopping rule ends it), `pre_smoothing_iterations`,
 ///        `flow_step`, `flow_step_cap`, `height_range_radius`, `vertex_is_constrained_map`,
-///        `prominent_direction_map` and `base_normal_map` (inputs; else computed by the field chain),
-///        `do_safety_check`, `number_of_threads`, and the parameters of `compute_prominent_field`
+///        `prominent_direction_map`, `base_normal_map` and `beta_map` (inputs; else computed by the field
+///        chain), `do_safety_check`, `number_of_threads`, and the parameters of `compute_prominent_field`
 /// \pre the resolved `filter_scale` is positive
 /// \return an `Enhancement_result`: what the field, the filter and the flow did
 template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>

@@ -40,7 +40,7 @@ struct Curvature_flow_result {
   int iterations = 0;
   Flow_stop_reason stop_reason = Flow_stop_reason::not_run;
   std::size_t number_of_vertices = 0;
-  std::size_t number_of_free = 0;       ///< vertices not constrained by the user
+  std::size_t number_of_free = 0;       ///< vertices taking part: not constrained, and features if asked
   std::size_t number_of_frozen = 0;     ///< free vertices frozen at a bound of their height range
   std::size_t number_of_held_back = 0;  ///< vertices held back at least once by the safety check
   double frozen_fraction = 0;           ///< frozen / free

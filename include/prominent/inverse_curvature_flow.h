@@ -13,13 +13,15 @@ namespace prominent {
 
 namespace internal {
 
-/// tau in units of l^2, the step cap and the radius of the height ranges in units of l (METHOD.md §6:
-/// tau ~ 0.05 l^2, cap ~ 0.1 l), chosen with the synthetic sweep of benchmark/RESULTS-enhance.md.
-constexpr double default_flow_step_factor = 0.05;
+/// tau in units of l^2, the step cap and the radius of the height ranges in units of l, and the iteration
+/// limit, chosen with the synthetic sweep of benchmark/RESULTS-enhance.md (noise 0.3 l, plain and eroded
+/// reliefs): METHOD.md §6's tau = 0.05 l^2 over 10 iterations raised the mean normal error by 0.2 degrees,
+/// 0.1 l^2 by 1 degree; below 0.02 l^2 and 5 iterations the flow barely moves. The cap does not bind there.
+constexpr double default_flow_step_factor = 0.02;
 constexpr double default_flow_step_cap_factor = 0.1;
 constexpr double default_height_range_radius_factor = 3;
-/// the flow's default iteration limit (`automatic_iterations`: until the stopping rule ends it).
-constexpr int default_flow_iterations = automatic_iterations;
+/// (`automatic_iterations` runs it until the stopping rule ends it)
+constexpr int default_flow_iterations = 5;
 
 inline Length default_flow_step() {
   return edge_lengths(default_flow_step_factor);
@@ -60,7 +62,8 @@ Flow_settings flow_settings(const NamedParameters& np, IterationsTag iterations_
 }  // namespace internal
 
 /// steepens the relief of `tmesh` by the inverse-curvature flow in the prominent direction (METHOD.md §6
-/// step 2): each iteration moves every vertex along its normal by tau kappa(s), capped, where kappa(s) is
+/// step 2): each iteration moves every feature vertex (beta = 1 in Eq. 4; all vertices when directions are
+/// given without `beta_map`) with normal speed tau kappa(s), capped, where kappa(s) is
 /// the normal curvature along the prominent direction s (convex-positive: convex parts rise, concave parts
 /// sink, so the slope between a ridge and a valley grows). Stopping rule (paper Fig. 11): a vertex whose
 /// height over its base normal would leave the range of heights its neighbourhood had before the flow is
@@ -71,8 +74,8 @@ Flow_settings flow_settings(const NamedParameters& np, IterationsTag iterations_
 /// \tparam TriangleMesh a model of `FaceListGraph`; triangles only
 /// \param np accepts `vertex_point_map` (read and written), `geom_traits`, `number_of_iterations`
 ///        (default `automatic_iterations`), `flow_step`, `flow_step_cap`, `height_range_radius`,
-///        `vertex_is_constrained_map`, `prominent_direction_map` and `base_normal_map` (inputs; else the
-///        field of the mesh with the parameters of `compute_prominent_field`), `do_safety_check`,
+///        `vertex_is_constrained_map`, `prominent_direction_map`, `base_normal_map` and `beta_map` (inputs;
+///        else the field of the mesh with the parameters of `compute_prominent_field`), `do_safety_check`,
 ///        `number_of_threads`
 /// \return a `Curvature_flow_result`: iterations, why it stopped, frozen and held-back counts
 template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -94,6 +97,9 @@ Curvature_flow_result inverse_curvature_flow(TriangleMesh& tmesh,
   const std::vector<std::uint8_t> is_constrained = internal::constrained_flags(flat, np);
 
   std::vector<Eigen::Vector3d> directions, base_normals;
+  std::vector<double> betas;
+  if constexpr (internal::has_parameter<NamedParameters, internal_np::beta_map_t>())
+    betas = internal::read_scalars(flat, get_parameter(np, internal_np::beta_map));
   constexpr bool has_directions =
       internal::has_parameter<NamedParameters, internal_np::prominent_direction_map_t>();
   constexpr bool has_base = internal::has_parameter<NamedParameters, internal_np::base_normal_map_t>();
@@ -105,6 +111,7 @@ Curvature_flow_result inverse_curvature_flow(TriangleMesh& tmesh,
     internal::Enhancement_field field =
         internal::compute_enhancement_field<Geom_traits>(tmesh, flat, is_constrained, 1., 0, threads, l, np);
     directions = std::move(field.directions);
+    if (betas.empty()) betas = std::move(field.betas);
     if constexpr (!has_base) base_normals = std::move(field.base_normals);
   } else if constexpr (!has_base) {
     auto base_map = get(CGAL::dynamic_vertex_property_t<typename Geom_traits::Vector_3>(), tmesh);

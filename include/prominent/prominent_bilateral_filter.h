@@ -22,8 +22,9 @@ namespace prominent {
 namespace internal {
 
 /// default sigma_c in units of l, and the default number of filter iterations: chosen with the synthetic
-/// sweep of benchmark/RESULTS-enhance.md.
-constexpr double default_filter_scale_factor = 1.5;
+/// sweep of benchmark/RESULTS-enhance.md (1.25 l and 3 iterations; 1 l and 2 l cost 0.6 and 1 degree of
+/// mean normal error, 2 and 5 iterations 0.4 and 0.3 degrees).
+constexpr double default_filter_scale_factor = 1.25;
 constexpr int default_filter_iterations = 3;
 /// the copy the field is computed on gets this many Fleishman iterations first (METHOD.md §6: "the field
 /// computed once on a slightly pre-smoothed copy").
@@ -42,6 +43,14 @@ std::vector<std::uint8_t> constrained_flags(const FlatMesh& flat, const NamedPar
     for (std::size_t i = 0; i < flat.size(); ++i) flags[i] = get(map, flat.vertices[i]) ? 1 : 0;
   }
   return flags;
+}
+
+/// reads a vertex map of numbers into a vector in the order of `flat`.
+template <typename FlatMesh, typename VertexScalarMap>
+std::vector<double> read_scalars(const FlatMesh& flat, VertexScalarMap map) {
+  std::vector<double> values(flat.size());
+  for (std::size_t i = 0; i < flat.size(); ++i) values[i] = CGAL::to_double(get(map, flat.vertices[i]));
+  return values;
 }
 
 /// reads a vertex map of vectors into a vector in the order of `flat`.
@@ -69,6 +78,7 @@ void write_points(const FlatMesh& flat, const std::vector<Eigen::Vector3d>& orig
 /// once for the enhancement steps: the directions s and the base normals, in the order of `flat`.
 struct Enhancement_field {
   std::vector<Eigen::Vector3d> directions, base_normals;
+  std::vector<double> betas;  ///< beta of Eq. 4: 1 on the features
   Prominent_field_result result;
 };
 

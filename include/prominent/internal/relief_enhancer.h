@@ -71,6 +71,24 @@ void compute_vertex_normals(const FlatMesh& flat, int threads, std::vector<Eigen
                           [&](std::size_t i) { normals[i] = area_weighted_vertex_normal(flat, Index(i)); });
 }
 
+/// computes the normals the steps move along [ours]: the sum of the unit area-weighted normals of each
+/// vertex and its 1-ring, normalised. On a noisy scan the 1-ring normal alone is off by tens of degrees, and
+/// moving along it drags vertices sideways; the one-ring average (a 2-ring support) is the mollified
+/// normal Fleishman et al. recommend, used by both filters alike.
+template <typename FlatMesh>
+void compute_smoothed_normals(const FlatMesh& flat, int threads, std::vector<Eigen::Vector3d>& normals,
+                              std::vector<Eigen::Vector3d>& scratch) {
+  compute_vertex_normals(flat, threads, scratch);
+  normals.resize(flat.size());
+  parallel_for_each_index(flat.size(), threads, {}, [&](std::size_t i) {
+    Eigen::Vector3d sum = scratch[i];
+    for (Index k = flat.neighbor_offsets[i]; k < flat.neighbor_offsets[i + 1]; ++k)
+      sum += scratch[flat.neighbors[k]];
+    const double norm = sum.norm();
+    normals[i] = norm > 0 && std::isfinite(norm) ? Eigen::Vector3d(sum / norm) : Eigen::Vector3d::Zero();
+  });
+}
+
 /// returns the unit projection of `direction` on the plane of unit normal `normal`, or zero.
 inline Eigen::Vector3d tangent_direction(const Eigen::Vector3d& direction, const Eigen::Vector3d& normal) {
   const Eigen::Vector3d tangent = direction - direction.dot(normal) * normal;
@@ -110,10 +128,10 @@ class Relief_enhancer {
     const double spatial = 1 / (2 * sigma_c * sigma_c);
     const double sigma_s = range_scale_ratio * sigma_c, sigma_p = direction_scale_ratio * sigma_c;
     const double range = 1 / (2 * sigma_s * sigma_s), across = 1 / (2 * sigma_p * sigma_p);
-    std::vector<Eigen::Vector3d> normals, proposed(flat_.size());
+    std::vector<Eigen::Vector3d> normals, scratch, proposed(flat_.size());
     std::vector<std::size_t> neighbor_counts(flat_.size(), 0);
     for (int iteration = 0; iteration < iterations; ++iteration) {
-      compute_vertex_normals(flat_, threads_, normals);
+      compute_smoothed_normals(flat_, threads_, normals, scratch);
       parallel_for_each_index(flat_.size(), threads_, {}, [&](std::size_t i) {
         const Eigen::Vector3d& p = flat_.points[i];
         const Eigen::Vector3d& n = normals[i];
@@ -147,10 +165,12 @@ class Relief_enhancer {
 
   /// runs the inverse-curvature flow with step `tau` (mesh units^2), cap `cap` and the height ranges
   /// over `radius` (mesh units), for `iterations` iterations (`automatic_iterations`: until the stopping
-  /// rule ends it, at most `automatic_flow_iteration_limit`).
+  /// rule ends it, at most `automatic_flow_iteration_limit`). `features` (optional, per vertex): the flow
+  /// moves only the vertices where it is above 1/2 (beta of Eq. 4: the features).
   Curvature_flow_result flow(int iterations, double tau, double cap, double radius,
                              const std::vector<Eigen::Vector3d>& directions,
-                             const std::vector<Eigen::Vector3d>& base_normals) {
+                             const std::vector<Eigen::Vector3d>& base_normals,
+                             const std::vector<double>* features) {
     const std::size_t n = flat_.size();
     Curvature_flow_result result;
     result.number_of_vertices = n;
@@ -158,7 +178,11 @@ class Relief_enhancer {
     result.flow_step = tau;
     result.flow_step_cap = cap;
     result.height_range_radius = radius;
-    for (std::size_t i = 0; i < n; ++i) result.number_of_free += is_constrained_[i] ? 0 : 1;
+    std::vector<std::uint8_t> is_moving(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      is_moving[i] = !is_constrained_[i] && (!features || (*features)[i] > 0.5);
+      result.number_of_free += is_moving[i];
+    }
     const int limit = iterations == automatic_iterations ? automatic_flow_iteration_limit : iterations;
     if (limit <= 0) return result;
 
@@ -166,13 +190,13 @@ class Relief_enhancer {
     std::vector<double> lowest(n, 0), highest(n, 0);
     record_height_ranges(radius, base_normals, lowest, highest);
     std::vector<std::uint8_t> is_frozen(n, 0), is_clamped(n, 0), is_held(n, 0), is_held_now(n, 0);
-    std::vector<Eigen::Vector3d> normals, proposed(n);
+    std::vector<Eigen::Vector3d> normals, scratch, proposed(n);
     while (result.iterations < limit) {
-      compute_vertex_normals(flat_, threads_, normals);
+      compute_smoothed_normals(flat_, threads_, normals, scratch);
       parallel_for_each_index(n, threads_, {}, [&](std::size_t i) {
         proposed[i] = flat_.points[i];
         is_clamped[i] = 0;
-        if (is_constrained_[i] || is_frozen[i] || normals[i].isZero()) return;
+        if (!is_moving[i] || is_frozen[i] || normals[i].isZero()) return;
         const Eigen::Vector3d& normal = normals[i];
         const Eigen::Vector3d& base = base_normals[i];
         const double cosine = base.dot(normal);
@@ -200,7 +224,7 @@ class Relief_enhancer {
       for (std::size_t i = 0; i < n; ++i) {
         if (is_held_now[i]) is_held[i] = 1;
         if (is_clamped[i] && !is_held_now[i]) is_frozen[i] = 1;
-        frozen += is_frozen[i];
+        frozen += is_frozen[i] && is_moving[i];
         largest = std::max(largest, (flat_.points[i] - before[i]).norm());
       }
       result.number_of_frozen = frozen;

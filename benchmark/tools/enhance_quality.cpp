@@ -1,0 +1,425 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// enhance_quality: the enhancement-quality benchmark of issue 4 (BENCHMARKS.md, "Metrics: Enhancement").
+// Scores, against the clean surface, the mean angle between corresponding face normals (degrees) and the
+// mean distance from the result's vertices to the clean surface (in mean edge lengths of the clean mesh)
+// of: the input, Taubin lambda|mu smoothing, CGAL's smooth_shape, Fleishman's bilateral filter (each at
+// its best swept parameters for that mesh: an oracle), the prominent bilateral filter alone (step 1) and
+// the full enhancement (steps 1 + 2), both at the library defaults. Eroded reliefs are scored against the
+// sharp original. Prints Markdown tables.
+//   default mode: synthetic families x noise {0.15, 0.3, 0.5}, eroded families at noise {0.15, 0.3}, and the
+//                 denoising pairs found in --pairs (a directory with NAME_original.obj, NAME_noisy_*.obj);
+//   --sweep:      a coordinate sweep of the enhancement's parameters at noise 0.3 (plain and eroded).
+// Exit codes: 0 done, 1 a computation failed, 2 bad arguments.
+
+#include <CLI/CLI.hpp>
+
+#include "prominent/enhance_relief.h"
+#include "prominent/io/mesh_io.h"
+#include "prominent/parameters.h"
+#include "prominent/prominent_bilateral_filter.h"
+#include "relief_mesh.h"
+#include "synthetic/synthetic_relief.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/smooth_shape.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace synthetic = prominent::synthetic;
+namespace io = prominent::io;
+namespace np = prominent::parameters;
+namespace pmp = CGAL::Polygon_mesh_processing;
+using Mesh = io::Mesh;
+using Point = io::Kernel::Point_3;
+using Vertex = Mesh::Vertex_index;
+using prominent::absolute_length;
+using prominent::Bilateral_filter_kind;
+
+const std::array<std::string, 3> family_names = {"plane_rosette_letters", "cylinder_rings_strokes",
+                                                 "sphere_meander_rings"};
+constexpr std::array<double, 3> noise_levels = {0.15, 0.3, 0.5};
+constexpr std::array<double, 2> eroded_noise_levels = {0.15, 0.3};
+constexpr double sweep_noise = 0.3;
+constexpr double degrees_per_radian = 180.0 / 3.14159265358979323846;
+
+// the baselines' sweeps (lengths and times relative to the median edge length l of the input)
+const std::vector<int> taubin_iterations = {1, 2, 3, 5, 8, 12, 20, 30, 50};
+constexpr double taubin_lambda = 0.5, taubin_mu = -0.53;
+const std::vector<double> smooth_shape_times = {0.03, 0.1, 0.3, 1, 3};  // x l^2
+const std::vector<int> smooth_shape_iterations = {1, 2, 4};
+const std::vector<double> fleishman_scales = {0.75, 1, 1.5, 2, 3};  // x l
+const std::vector<int> fleishman_iterations = {1, 2, 3, 5, 8, 12, 20};
+
+Eigen::Vector3d to_eigen(const Point& p) {
+  return {p.x(), p.y(), p.z()};
+}
+
+/// The clean surface a result is scored against: its mesh (same faces as the input) and a distance tree.
+class Reference {
+ public:
+  explicit Reference(Mesh clean)
+      : clean_(std::move(clean)), tree_(faces(clean_).first, faces(clean_).second, clean_) {
+    tree_.accelerate_distance_queries();
+    double sum = 0;
+    for (auto e : clean_.edges())
+      sum += std::sqrt(
+          CGAL::squared_distance(clean_.point(clean_.vertex(e, 0)), clean_.point(clean_.vertex(e, 1))));
+    mean_edge_length_ = sum / double(clean_.number_of_edges());
+    for (auto f : clean_.faces()) normals_.push_back(face_normal(clean_, f));
+  }
+
+  /// mean angle (degrees) between the face normals of `mesh` and the clean ones.
+  double normal_error(const Mesh& mesh) const {
+    double sum = 0;
+    std::size_t k = 0;
+    for (auto f : mesh.faces()) {
+      const Eigen::Vector3d n = face_normal(mesh, f);
+      sum += std::acos(std::clamp(n.dot(normals_[k++]), -1.0, 1.0)) * degrees_per_radian;
+    }
+    return sum / double(mesh.number_of_faces());
+  }
+
+  /// mean distance from the vertices of `mesh` to the clean surface, in mean edge lengths.
+  double distance_error(const Mesh& mesh) const {
+    double sum = 0;
+    for (auto v : mesh.vertices()) sum += std::sqrt(tree_.squared_distance(mesh.point(v)));
+    return sum / double(mesh.number_of_vertices()) / mean_edge_length_;
+  }
+
+ private:
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<io::Kernel, Primitive>>;
+
+  static Eigen::Vector3d face_normal(const Mesh& mesh, Mesh::Face_index f) {
+    auto h = mesh.halfedge(f);
+    const Eigen::Vector3d a = to_eigen(mesh.point(mesh.source(h))), b = to_eigen(mesh.point(mesh.target(h))),
+                          c = to_eigen(mesh.point(mesh.target(mesh.next(h))));
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    return n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
+  }
+
+  Mesh clean_;
+  Tree tree_;
+  double mean_edge_length_ = 1;
+  std::vector<Eigen::Vector3d> normals_;
+};
+
+/// One benchmark mesh: its noisy input and its clean reference.
+struct Case {
+  std::string name;
+  Mesh input;
+  std::unique_ptr<Reference> reference;
+  double l = 0;  ///< median edge length of the input
+};
+
+Mesh with_positions(const synthetic::Relief& relief, const std::vector<Eigen::Vector3d>& positions) {
+  Mesh mesh = prominent::benchmark::make_relief_mesh(relief);
+  for (auto v : mesh.vertices()) {
+    const auto& p = positions[std::size_t(v)];
+    mesh.point(v) = Point(p.x(), p.y(), p.z());
+  }
+  return mesh;
+}
+
+Case relief_case(const std::string& family, double noise, bool is_eroded, std::size_t vertices) {
+  const synthetic::Relief relief = synthetic::generate_preset_relief(family, vertices, noise, is_eroded, 1);
+  Case c;
+  char name[128];
+  std::snprintf(name, sizeof name, "%s%s, noise %.2f", family.c_str(), is_eroded ? " eroded" : "", noise);
+  c.name = name;
+  c.input = with_positions(relief, relief.input_positions);
+  c.reference = std::make_unique<Reference>(with_positions(relief, relief.clean_positions));
+  c.l = prominent::internal::median_edge_length(c.input, c.input.points());
+  return c;
+}
+
+/// A score and the parameters it was reached with.
+struct Score {
+  double normal = 0, distance = 0;
+  std::string parameters;
+  double seconds = 0;
+};
+
+Score score(const Case& c, const Mesh& mesh, std::string parameters) {
+  return Score{c.reference->normal_error(mesh), c.reference->distance_error(mesh), std::move(parameters), 0};
+}
+
+/// keeps the better of two scores by normal error.
+void keep_best(Score& best, const Score& candidate) {
+  if (best.parameters.empty() || candidate.normal < best.normal) best = candidate;
+}
+
+std::string format(const char* pattern, double a, double b = 0) {
+  char text[128];
+  std::snprintf(text, sizeof text, pattern, a, b);
+  return text;
+}
+
+/// Taubin lambda|mu smoothing with uniform weights; border vertices fixed.
+Score best_taubin(const Case& c) {
+  Mesh mesh = c.input;
+  const std::size_t n = mesh.number_of_vertices();
+  std::vector<Eigen::Vector3d> x(n), delta(n);
+  for (auto v : mesh.vertices()) x[std::size_t(v)] = to_eigen(mesh.point(v));
+  std::vector<std::uint8_t> is_border(n, 0);
+  for (auto v : mesh.vertices()) is_border[std::size_t(v)] = mesh.is_border(v) ? 1 : 0;
+  auto step = [&](double factor) {
+    for (auto v : mesh.vertices()) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      int count = 0;
+      for (auto w : vertices_around_target(mesh.halfedge(v), mesh)) sum += x[std::size_t(w)], ++count;
+      delta[std::size_t(v)] = count > 0 && !is_border[std::size_t(v)]
+                                  ? Eigen::Vector3d(sum / count - x[std::size_t(v)])
+                                  : Eigen::Vector3d::Zero();
+    }
+    for (std::size_t i = 0; i < n; ++i) x[i] += factor * delta[i];
+  };
+  Score best;
+  int done = 0;
+  for (int iterations : taubin_iterations) {
+    for (; done < iterations; ++done) step(taubin_lambda), step(taubin_mu);
+    for (auto v : mesh.vertices())
+      mesh.point(v) = Point(x[std::size_t(v)].x(), x[std::size_t(v)].y(), x[std::size_t(v)].z());
+    keep_best(best, score(c, mesh, format("%g iterations", iterations)));
+  }
+  return best;
+}
+
+/// CGAL's smooth_shape (implicit mean curvature flow), swept over the time step and the iterations.
+Score best_smooth_shape(const Case& c) {
+  Score best;
+  for (double time : smooth_shape_times)
+    for (int iterations : smooth_shape_iterations) {
+      Mesh mesh = c.input;
+      pmp::smooth_shape(mesh, time * c.l * c.l, CGAL::parameters::number_of_iterations(iterations));
+      keep_best(best,
+                score(c, mesh, format("time %g l^2, ", time) + std::to_string(iterations) + " iterations"));
+    }
+  return best;
+}
+
+/// Fleishman's filter (the prominent filter without its field term), swept over sigma_c and iterations.
+Score best_fleishman(const Case& c, int threads) {
+  Score best;
+  for (double scale : fleishman_scales) {
+    Mesh mesh = c.input;
+    int done = 0;
+    for (int iterations : fleishman_iterations) {
+      prominent::prominent_bilateral_filter(mesh, np::filter_kind(Bilateral_filter_kind::fleishman)
+                                                      .filter_scale(absolute_length(scale * c.l))
+                                                      .number_of_iterations(iterations - done)
+                                                      .number_of_threads(threads));
+      done = iterations;
+      keep_best(best, score(c, mesh, format("sigma_c %g l, %g iterations", scale, iterations)));
+    }
+  }
+  return best;
+}
+
+/// The enhancement's own parameters (lengths in l).
+struct Enhance_parameters {
+  double filter_scale = prominent::internal::default_filter_scale_factor;
+  int bilateral_iterations = prominent::internal::default_filter_iterations;
+  int flow_iterations = prominent::internal::default_flow_iterations;
+  double flow_step = prominent::internal::default_flow_step_factor;
+  double flow_step_cap = prominent::internal::default_flow_step_cap_factor;
+  double height_range_radius = prominent::internal::default_height_range_radius_factor;
+
+  std::string describe() const {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "sigma_c %gl, %d bilateral it., flow %s it., tau %g l^2, cap %gl, radius %gl", filter_scale,
+                  bilateral_iterations,
+                  flow_iterations < 0 ? "auto" : std::to_string(flow_iterations).c_str(), flow_step,
+                  flow_step_cap, height_range_radius);
+    return text;
+  }
+};
+
+/// runs `enhance_relief` on a copy of `c`'s input; `is_full`: both steps, else the filter alone.
+Score run_enhancement(const Case& c, const Enhance_parameters& p, bool is_full, int threads,
+                      std::string* summary = nullptr) {
+  Mesh mesh = c.input;
+  const auto start = std::chrono::steady_clock::now();
+  const prominent::Enhancement_result result =
+      prominent::enhance_relief(mesh, np::filter_scale(prominent::edge_lengths(p.filter_scale))
+                                          .bilateral_iterations(p.bilateral_iterations)
+                                          .flow_iterations(is_full ? p.flow_iterations : 0)
+                                          .flow_step(prominent::edge_lengths(p.flow_step))
+                                          .flow_step_cap(prominent::edge_lengths(p.flow_step_cap))
+                                          .height_range_radius(prominent::edge_lengths(p.height_range_radius))
+                                          .number_of_threads(threads));
+  Score s = score(c, mesh, is_full ? "defaults" : "defaults, flow off");
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (summary) {
+    char text[256];
+    std::snprintf(text, sizeof text, "flow %d it., frozen %.1f%%, held back %zu, largest move %.2f l",
+                  result.flow.iterations, 100 * result.flow.frozen_fraction, result.number_of_held_back,
+                  result.largest_move / result.median_edge_length);
+    *summary = text;
+  }
+  return s;
+}
+
+struct Row {
+  std::string name;
+  Score input, taubin, smooth_shape, fleishman, bilateral, full;
+  std::string full_summary;
+};
+
+Row evaluate(const Case& c, int threads) {
+  Row row;
+  row.name = c.name;
+  row.input = score(c, c.input, "-");
+  row.taubin = best_taubin(c);
+  row.smooth_shape = best_smooth_shape(c);
+  row.fleishman = best_fleishman(c, threads);
+  row.bilateral = run_enhancement(c, Enhance_parameters{}, false, threads);
+  row.full = run_enhancement(c, Enhance_parameters{}, true, threads, &row.full_summary);
+  return row;
+}
+
+void print_tables(const std::vector<Row>& rows) {
+  std::printf("\n#### Mean face-normal error (degrees)\n\n");
+  std::printf(
+      "| mesh | input | Taubin | smooth_shape | Fleishman | prominent bilateral | full enhancement |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const Row& r : rows)
+    std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | **%.2f** |\n", r.name.c_str(), r.input.normal,
+                r.taubin.normal, r.smooth_shape.normal, r.fleishman.normal, r.bilateral.normal,
+                r.full.normal);
+  std::printf("\n#### Mean vertex distance to the clean surface (mean edge lengths)\n\n");
+  std::printf(
+      "| mesh | input | Taubin | smooth_shape | Fleishman | prominent bilateral | full enhancement |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const Row& r : rows)
+    std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %.3f | **%.3f** |\n", r.name.c_str(), r.input.distance,
+                r.taubin.distance, r.smooth_shape.distance, r.fleishman.distance, r.bilateral.distance,
+                r.full.distance);
+  std::printf("\n#### Best baseline parameters and what the enhancement did\n\n");
+  std::printf(
+      "| mesh | Taubin | smooth_shape | Fleishman | full enhancement (time incl. field) "
+      "|\n|---|---|---|---|---|\n");
+  for (const Row& r : rows)
+    std::printf("| %s | %s | %s | %s | %s, %.1f s |\n", r.name.c_str(), r.taubin.parameters.c_str(),
+                r.smooth_shape.parameters.c_str(), r.fleishman.parameters.c_str(), r.full_summary.c_str(),
+                r.full.seconds);
+  std::fflush(stdout);
+}
+
+/// the coordinate sweep of the enhancement's parameters: mean normal error over the noise-0.3 cases.
+void sweep(const std::vector<Case>& cases, int threads) {
+  auto evaluate_mean = [&](const Enhance_parameters& p) {
+    double normal = 0, distance = 0;
+    for (const Case& c : cases) {
+      const Score s = run_enhancement(c, p, true, threads);
+      normal += s.normal / double(cases.size());
+      distance += s.distance / double(cases.size());
+    }
+    std::printf("| %s | %.3f | %.4f |\n", p.describe().c_str(), normal, distance);
+    std::fflush(stdout);
+    return normal;
+  };
+  std::printf("| parameters | mean normal error (deg) | mean distance (edges) |\n|---|---|---|\n");
+  Enhance_parameters best;
+  double best_error = evaluate_mean(best);
+  auto try_values = [&](auto member, const auto& values) {
+    for (auto value : values) {
+      Enhance_parameters p = best;
+      p.*member = value;
+      if (p.*member == best.*member) continue;
+      const double error = evaluate_mean(p);
+      if (error < best_error) best_error = error, best = p;
+    }
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    try_values(&Enhance_parameters::filter_scale, std::vector<double>{1.0, 1.25, 1.5, 2.0, 2.5});
+    try_values(&Enhance_parameters::bilateral_iterations, std::vector<int>{1, 2, 3, 5, 8});
+    try_values(&Enhance_parameters::flow_step, std::vector<double>{0.02, 0.05, 0.1, 0.2, 0.4});
+    try_values(&Enhance_parameters::flow_step_cap, std::vector<double>{0.05, 0.1, 0.2});
+    try_values(&Enhance_parameters::flow_iterations, std::vector<int>{3, 5, 10, 20, 40});
+    try_values(&Enhance_parameters::height_range_radius, std::vector<double>{2, 3, 4});
+  }
+  std::printf("\nbest: %s, mean normal error %.3f\n", best.describe().c_str(), best_error);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"enhance_quality: enhancement quality against clean surfaces (Markdown tables)"};
+  std::size_t vertices = 60000;
+  int threads = 0;
+  bool is_sweep = false;
+  std::string pairs_directory;
+  std::vector<std::string> families(family_names.begin(), family_names.end());
+  app.add_option("--vertices", vertices, "vertices of each synthetic relief")->capture_default_str();
+  app.add_option("--threads", threads, "threads (0: all)")->capture_default_str();
+  app.add_option("--pairs", pairs_directory,
+                 "directory of denoising pairs NAME_original.obj, NAME_noisy_*.obj");
+  app.add_option("--families", families, "synthetic families")->capture_default_str();
+  app.add_flag("--sweep", is_sweep, "sweep the enhancement's parameters instead");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    if (is_sweep) {
+      std::vector<Case> cases;
+      for (const std::string& family : families)
+        for (bool is_eroded : {false, true})
+          cases.push_back(relief_case(family, sweep_noise, is_eroded, vertices));
+      sweep(cases, threads);
+    } else {
+      std::vector<Row> rows;
+      for (const std::string& family : families) {
+        for (double noise : noise_levels)
+          rows.push_back(evaluate(relief_case(family, noise, false, vertices), threads));
+        for (double noise : eroded_noise_levels)
+          rows.push_back(evaluate(relief_case(family, noise, true, vertices), threads));
+        std::fprintf(stderr, "%s done\n", family.c_str());
+      }
+      if (!pairs_directory.empty()) {
+        std::vector<std::filesystem::path> noisy;
+        for (const auto& entry : std::filesystem::directory_iterator(pairs_directory))
+          if (entry.path().filename().string().find("_noisy_") != std::string::npos)
+            noisy.push_back(entry.path());
+        std::sort(noisy.begin(), noisy.end());
+        for (const auto& path : noisy) {
+          const std::string file = path.filename().string();
+          const std::string stem = file.substr(0, file.find("_noisy_"));
+          Case c;
+          c.name = file;
+          Mesh clean;
+          const io::Read_report noisy_report = io::read_mesh(path.string(), c.input);
+          const io::Read_report clean_report =
+              io::read_mesh((path.parent_path() / (stem + "_original.obj")).string(), clean);
+          if (!noisy_report.vertex_order_preserved || !clean_report.vertex_order_preserved ||
+              clean.number_of_faces() != c.input.number_of_faces())
+            throw std::runtime_error(file + ": the pair does not correspond vertex by vertex");
+          c.reference = std::make_unique<Reference>(std::move(clean));
+          c.l = prominent::internal::median_edge_length(c.input, c.input.points());
+          rows.push_back(evaluate(c, threads));
+          std::fprintf(stderr, "%s done\n", file.c_str());
+        }
+      }
+      print_tables(rows);
+    }
+    std::printf("\nrun time %.0f s\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "enhance_quality: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}
