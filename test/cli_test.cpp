@@ -434,9 +434,10 @@ TEST(CliField, WritesEveryPropertyAndIsPerpendicularToAStep) {
       << run.err;
   EXPECT_TRUE(std::regex_search(run.err, std::regex("fit radius R = [0-9.e+-]+ \\([0-9.]+ l\\)\n")))
       << run.err;
-  for (const std::string expected : {"c_kappa / l = ", "relative residual below", "step strength above",
-                                     "line field", "soft constraints, weight 0.1", "Eq. 2 (alpha)", "Eq. 4 (beta)",
-                                     "field solve: converged", "timings: read", "relief directions", "wrote"})
+  for (const std::string expected :
+       {"c_kappa / l = ", "relative residual below", "step strength above", "line field",
+        "soft constraints, weight 0.1", "Eq. 2 (alpha)", "Eq. 4 (beta)", "field solve: converged",
+        "timings: read", "relief directions", "wrote"})
     EXPECT_NE(run.err.find(expected), std::string::npos) << expected << " in\n" << run.err;
   EXPECT_EQ(run.err.find('\r'), std::string::npos) << "no progress indicator when stderr is not a terminal";
   EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
@@ -542,6 +543,161 @@ TEST(CliField, HelpListsTheOptions) {
       << "the default base scale, relative: " << run.out;
   const Cli_run top = directory.run("--help");
   EXPECT_NE(top.out.find("field"), std::string::npos) << top.out;
+}
+
+/// the step mesh with seeded noise along z of `sigma` (l ~ 1).
+prominent::io::Mesh make_noisy_step_mesh(double sigma) {
+  prominent::io::Mesh mesh = make_field_step_mesh();
+  std::mt19937 random(5);
+  std::normal_distribution<double> noise(0, sigma);
+  for (const auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    mesh.point(v) = prominent::io::Point_3(p.x(), p.y(), p.z() + noise(random));
+  }
+  return mesh;
+}
+
+/// checks that `output` has the vertices (count) and faces of `input`, and returns how many moved.
+std::size_t expect_same_mesh_moved(const prominent::io::Mesh& output, const prominent::io::Mesh& input) {
+  EXPECT_EQ(output.number_of_vertices(), input.number_of_vertices());
+  EXPECT_EQ(output.number_of_faces(), input.number_of_faces());
+  if (output.number_of_faces() != input.number_of_faces()) return 0;
+  for (const auto f : output.faces()) {
+    std::vector<std::size_t> written, original;
+    for (const auto v : vertices_around_face(output.halfedge(f), output)) written.push_back(v.idx());
+    for (const auto v : vertices_around_face(input.halfedge(f), input)) original.push_back(v.idx());
+    std::rotate(written.begin(), std::min_element(written.begin(), written.end()), written.end());
+    std::rotate(original.begin(), std::min_element(original.begin(), original.end()), original.end());
+    EXPECT_EQ(written, original) << "face " << f.idx();
+  }
+  std::size_t moved = 0;
+  for (const auto v : output.vertices()) {
+    const double distance = std::sqrt(CGAL::squared_distance(output.point(v), input.point(v)));
+    EXPECT_LT(distance, 2.) << "vertex " << v.idx() << " moved by more than 2 l";
+    moved += distance > 1e-6;
+  }
+  return moved;
+}
+
+TEST(CliEnhance, WritesTheMeshWithItsVerticesAndFacesInEveryFormat) {
+  Temporary_directory directory;
+  const std::string input = directory.file("step.ply");
+  const prominent::io::Mesh step = make_noisy_step_mesh(0.2);
+  prominent::io::write_mesh(input, step);
+  const std::string original = read_file(input);
+  for (const std::string extension : {".ply", ".off", ".obj", ".stl"}) {
+    SCOPED_TRACE(extension);
+    const std::string output = directory.file("enhanced" + extension);
+    const Cli_run run = directory.run("enhance " + quote(input) + " -o " + quote(output) + " --threads 2");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(std::regex_search(
+        run.err,
+        std::regex(
+            "step 1: prominent bilateral filter, sigma_c = [0-9.e+-]+ \\([0-9.]+ l\\), [0-9]+ iterations\n")))
+        << run.err;
+    for (const std::string expected :
+         {"step 2: inverse-curvature flow, tau = ", "field (computed once", "field solve: converged",
+          "bilateral: ", "flow: ", "frozen ", "safety check: ", "largest move of a vertex", "timings: read",
+          "wrote"})
+      EXPECT_NE(run.err.find(expected), std::string::npos) << expected << " in\n" << run.err;
+    EXPECT_EQ(read_file(input), original);
+    if (extension == ".stl") continue;  // STL does not keep shared vertices: read back, it is a soup
+    prominent::io::Mesh enhanced;
+    prominent::io::read_mesh(output, enhanced);
+    EXPECT_GT(expect_same_mesh_moved(enhanced, step), step.number_of_vertices() / 2);
+  }
+}
+
+TEST(CliEnhance, FleishmanFilterAloneAndFlowAloneRun) {
+  Temporary_directory directory;
+  const std::string input = directory.file("step.off");
+  const prominent::io::Mesh step = make_noisy_step_mesh(0.2);
+  prominent::io::write_mesh(input, step);
+  const std::string output = directory.file("out.off");
+
+  const Cli_run fleishman =
+      directory.run("enhance " + quote(input) + " -o " + quote(output) +
+                    " --filter fleishman --steps bilateral --sigma-c 1.2 --bilateral-iterations 2");
+  ASSERT_EQ(fleishman.exit_code, 0) << fleishman.err;
+  for (const std::string expected : {"step 1: fleishman bilateral filter, sigma_c = 1.2, 2 iterations",
+                                     "step 2: flow skipped", "bilateral: 2 iterations"})
+    EXPECT_NE(fleishman.err.find(expected), std::string::npos) << expected << " in\n" << fleishman.err;
+  EXPECT_EQ(fleishman.err.find("field (computed"), std::string::npos)
+      << "Fleishman needs no field: " << fleishman.err;
+  prominent::io::Mesh filtered;
+  prominent::io::read_mesh(output, filtered);
+  EXPECT_GT(expect_same_mesh_moved(filtered, step), step.number_of_vertices() / 2);
+
+  const Cli_run flow =
+      directory.run("enhance " + quote(input) + " -o " + quote(output) +
+                    " --steps flow --flow-iterations 3 --flow-step 0.1l --flow-cap 0.2l --quiet");
+  ASSERT_EQ(flow.exit_code, 0) << flow.err;
+  EXPECT_TRUE(flow.err.empty()) << flow.err;
+  const Cli_run verbose =
+      directory.run("enhance " + quote(input) + " -o " + quote(output) + " --steps flow --flow-iterations 3");
+  for (const std::string expected : {"step 1: bilateral filter skipped", "at most 3 iterations", "flow: "})
+    EXPECT_NE(verbose.err.find(expected), std::string::npos) << expected << " in\n" << verbose.err;
+}
+
+TEST(CliEnhance, BadOptionValuesExitTwoWithoutOutput) {
+  Temporary_directory directory;
+  const std::string input = directory.file("octahedron.off");
+  write_file(input, read_file(data_dir + "/octahedron.off"));
+  const std::string original = read_file(input);
+  const std::string enhance = "enhance " + quote(input) + " -o " + quote(directory.file("out.ply"));
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"enhance " + quote(input), "--output is required"},
+      {enhance + " --sigma-c abc", "invalid length 'abc'"},
+      {enhance + " --sigma-c -1l", "--sigma-c"},
+      {enhance + " --sigma-c 0", "--sigma-c"},
+      {enhance + " --bilateral-iterations -1", "--bilateral-iterations"},
+      {enhance + " --flow-iterations often", "invalid --flow-iterations 'often'"},
+      {enhance + " --flow-iterations -3", "invalid --flow-iterations '-3'"},
+      {enhance + " --steps smooth", "invalid --steps 'smooth'"},
+      {enhance + " --steps ,", "no step given"},
+      {enhance + " --filter median", "--filter"},
+      {enhance + " --flow-step x", "--flow-step"},
+      {enhance + " --flow-cap -1", "--flow-cap"},
+      {enhance + " --height-radius 0l", "--height-radius"},
+      {enhance + " --base-scale abc", "invalid length 'abc'"},
+      {enhance + " --residual-threshold 2", "--residual-threshold"},
+      {enhance + " --threads -1", "--threads"},
+      {"enhance " + quote(input) + " -o " + quote(directory.file("out.xyz")),
+       "output must be a .ply, .off, .obj, .stl file"},
+      {"enhance " + quote(input) + " -o " + quote(input), "refusing to overwrite the input"},
+  };
+  for (const auto& [arguments, expected] : cases) {
+    SCOPED_TRACE(arguments);
+    const Cli_run run = directory.run(arguments);
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(directory.file("out.ply")));
+    EXPECT_FALSE(fs::exists(directory.file("out.xyz")));
+    EXPECT_EQ(read_file(input), original);
+  }
+}
+
+TEST(CliEnhance, MalformedInputExitsOneWithoutOutput) {
+  Temporary_directory directory;
+  const std::string input = directory.file("nofaces.off"), output = directory.file("out.off");
+  write_file(input, "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+  const Cli_run run = directory.run("enhance " + quote(input) + " -o " + quote(output));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err.rfind("prominent: error: " + input + ": ", 0), 0u) << run.err;
+  EXPECT_FALSE(fs::exists(output));
+}
+
+TEST(CliEnhance, HelpListsTheOptions) {
+  Temporary_directory directory;
+  const Cli_run run = directory.run("enhance --help");
+  EXPECT_EQ(run.exit_code, 0);
+  for (const std::string option :
+       {"--output", "--sigma-c", "--bilateral-iterations", "--flow-iterations", "--steps", "--filter",
+        "--pre-smoothing", "--flow-step", "--flow-cap", "--height-radius", "--base-scale", "--fit-radius",
+        "--solver", "--threads", "--quiet"})
+    EXPECT_NE(run.out.find(option), std::string::npos) << option;
+  const Cli_run top = directory.run("--help");
+  EXPECT_NE(top.out.find("enhance"), std::string::npos) << top.out;
 }
 
 }  // namespace

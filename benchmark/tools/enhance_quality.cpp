@@ -220,8 +220,8 @@ Score best_fleishman(const Case& c, int threads) {
     for (int iterations : fleishman_iterations) {
       prominent::prominent_bilateral_filter(mesh, np::filter_kind(Bilateral_filter_kind::fleishman)
                                                       .filter_scale(absolute_length(scale * c.l))
-                                                      .number_of_iterations(iterations - done)
-                                                      .number_of_threads(threads));
+                                                      .number_of_threads(threads)
+                                                      .number_of_iterations(iterations - done));
       done = iterations;
       keep_best(best, score(c, mesh, format("sigma_c %g l, %g iterations", scale, iterations)));
     }

@@ -79,10 +79,7 @@ class Relief_enhancement {
                                                                       pre_smoothing, threads, l, np);
       result.is_field_computed = true;
       result.field = field.result;
-      if (directions.empty()) {
-        directions = std::move(field.directions);
-        if (betas.empty()) betas = std::move(field.betas);
-      }
+      if (directions.empty()) directions = std::move(field.directions);
       if (base_normals.empty()) base_normals = std::move(field.base_normals);
     }
     result.field_seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -113,11 +110,11 @@ class Relief_enhancement {
 /// enhances the relief of `tmesh` (paper §4, METHOD.md §6): computes the prominent field once on a copy
 /// pre-smoothed by Fleishman's filter, smooths the mesh with the prominent bilateral filter (step 1, see
 /// `prominent_bilateral_filter`), then steepens it with the inverse-curvature flow and its stopping rule
-/// (step 2, on the features of the field, see `inverse_curvature_flow`). Positions are written through the
-/// vertex point map; vertex order and connectivity never change. Moves that would flip a face or create a
-/// self-intersection (CGAL's exact predicates) are held back and counted. \tparam TriangleMesh a model of
-/// `FaceListGraph`; triangles only \param np accepts `vertex_point_map` (read and written), `geom_traits`,
-/// `filter_kind`, `filter_scale`,
+/// (step 2, see `inverse_curvature_flow`; restricted to the vertices where a given `beta_map` is 1).
+/// Positions are written through the vertex point map; vertex order and connectivity never change. Moves that
+/// would flip a face or create a self-intersection (CGAL's exact predicates) are held back and counted.
+/// \tparam TriangleMesh a model of `FaceListGraph`; triangles only \param np accepts `vertex_point_map` (read
+/// and written), `geom_traits`, `filter_kind`, `filter_scale`,
 ///        `bilateral_iterations` (0 skips step 1), `flow_iterations` (0 skips step 2;
 ///        `automatic_iterations` runs it until its stopping rule ends it), `pre_smoothing_iterations`,
 ///        `flow_step`, `flow_step_cap`, `height_range_radius`, `vertex_is_constrained_map`,

@@ -62,8 +62,8 @@ Flow_settings flow_settings(const NamedParameters& np, IterationsTag iterations_
 }  // namespace internal
 
 /// steepens the relief of `tmesh` by the inverse-curvature flow in the prominent direction (METHOD.md §6
-/// step 2): each iteration moves every feature vertex (beta = 1 in Eq. 4; all vertices when directions are
-/// given without `beta_map`) with normal speed tau kappa(s), capped, where kappa(s) is
+/// step 2): each iteration moves every vertex (only those where a given `beta_map` is 1, if one is given)
+/// with normal speed tau kappa(s), capped, where kappa(s) is
 /// the normal curvature along the prominent direction s (convex-positive: convex parts rise, concave parts
 /// sink, so the slope between a ridge and a valley grows). Stopping rule (paper Fig. 11): a vertex whose
 /// height over its base normal would leave the range of heights its neighbourhood had before the flow is
@@ -111,7 +111,6 @@ Curvature_flow_result inverse_curvature_flow(TriangleMesh& tmesh,
     internal::Enhancement_field field =
         internal::compute_enhancement_field<Geom_traits>(tmesh, flat, is_constrained, 1., 0, threads, l, np);
     directions = std::move(field.directions);
-    if (betas.empty()) betas = std::move(field.betas);
     if constexpr (!has_base) base_normals = std::move(field.base_normals);
   } else if constexpr (!has_base) {
     auto base_map = get(CGAL::dynamic_vertex_property_t<typename Geom_traits::Vector_3>(), tmesh);
@@ -119,8 +118,9 @@ Curvature_flow_result inverse_curvature_flow(TriangleMesh& tmesh,
     base_normals = internal::read_vectors(flat, base_map);
   }
   internal::Relief_enhancer<decltype(flat)> enhancer(flat, is_constrained, threads, is_safe, l);
-  const Curvature_flow_result result = enhancer.flow(settings.iterations, settings.tau, settings.cap,
-                                                     settings.radius, directions, base_normals);
+  const Curvature_flow_result result =
+      enhancer.flow(settings.iterations, settings.tau, settings.cap, settings.radius, directions,
+                    base_normals, betas.empty() ? nullptr : &betas);
   internal::write_points(flat, original, vpm);
   return result;
 }

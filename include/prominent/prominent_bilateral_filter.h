@@ -78,7 +78,7 @@ void write_points(const FlatMesh& flat, const std::vector<Eigen::Vector3d>& orig
 /// once for the enhancement steps: the directions s and the base normals, in the order of `flat`.
 struct Enhancement_field {
   std::vector<Eigen::Vector3d> directions, base_normals;
-  std::vector<double> betas;  ///< beta of Eq. 4: 1 on the features
+  std::vector<double> betas;  ///< beta of Eq. 4: 1 on the features (an output of the chain, for reports)
   Prominent_field_result result;
 };
 
@@ -101,15 +101,19 @@ Enhancement_field compute_enhancement_field(const TriangleMesh& tmesh, const Fla
     put(smoothed, copy.vertices[i], Point_3(copy.points[i].x(), copy.points[i].y(), copy.points[i].z()));
   auto direction_map = get(CGAL::dynamic_vertex_property_t<Vector_3>(), tmesh);
   auto base_map = get(CGAL::dynamic_vertex_property_t<Vector_3>(), tmesh);
+  auto beta_map = get(CGAL::dynamic_vertex_property_t<double>(), tmesh);
   Enhancement_field field;
   field.result =
       compute_prominent_field(tmesh, direction_map,
-                              with_parameter<internal_np::base_normal_map_t>(
-                                  with_parameter<CGAL::internal_np::number_of_iterations_t>(
-                                      with_parameter<CGAL::internal_np::vertex_point_t>(np, smoothed),
-                                      Smooth_field_settings{}.maximal_iterations),
-                                  base_map));
+                              with_parameter<internal_np::beta_map_t>(
+                                  with_parameter<internal_np::base_normal_map_t>(
+                                      with_parameter<CGAL::internal_np::number_of_iterations_t>(
+                                          with_parameter<CGAL::internal_np::vertex_point_t>(np, smoothed),
+                                          Smooth_field_settings{}.maximal_iterations),
+                                      base_map),
+                                  beta_map));
   field.directions = read_vectors(flat, direction_map);
+  field.betas = read_scalars(flat, beta_map);
   field.base_normals = read_vectors(flat, base_map);
   return field;
 }

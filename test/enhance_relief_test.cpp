@@ -1,0 +1,369 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of enhance_relief.h and of its steps, prominent_bilateral_filter.h and inverse_curvature_flow.h.
+#include <prominent/enhance_relief.h>
+#include <prominent/inverse_curvature_flow.h>
+#include <prominent/prominent_bilateral_filter.h>
+
+#include "support/test_meshes.h"
+
+#include <synthetic/synthetic_relief.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <set>
+#include <utility>
+
+namespace {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Epick::Point_3;
+using Vector_3 = Epick::Vector_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Vertex = Mesh::Vertex_index;
+using Eigen::Vector3d;
+namespace np = prominent::parameters;
+
+constexpr double degrees_per_radian = 180 / M_PI;
+
+Vector3d to_eigen(const Point& p) {
+  return {p.x(), p.y(), p.z()};
+}
+
+Mesh relief_mesh(const prominent::synthetic::Relief& relief, const std::vector<Vector3d>& positions) {
+  Mesh mesh;
+  for (const auto& p : positions) mesh.add_vertex(Point(p.x(), p.y(), p.z()));
+  for (const auto& t : relief.triangles) mesh.add_face(Vertex(t[0]), Vertex(t[1]), Vertex(t[2]));
+  return mesh;
+}
+
+template <typename PointOf>
+Vector3d face_normal(const Mesh& mesh, Mesh::Face_index f, PointOf point_of) {
+  auto h = mesh.halfedge(f);
+  const Vector3d a = point_of(mesh.source(h)), b = point_of(mesh.target(h)),
+                 c = point_of(mesh.target(mesh.next(h)));
+  return (b - a).cross(c - a).normalized();
+}
+
+/// mean angle (degrees) between the face normals of `mesh` and those of the same faces at `clean`.
+double mean_normal_error(const Mesh& mesh, const std::vector<Vector3d>& clean) {
+  double sum = 0;
+  for (auto f : mesh.faces()) {
+    const Vector3d n = face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); });
+    const Vector3d m = face_normal(mesh, f, [&](Vertex v) { return clean[std::size_t(v)]; });
+    sum += std::acos(std::clamp(n.dot(m), -1., 1.)) * degrees_per_radian;
+  }
+  return sum / double(mesh.number_of_faces());
+}
+
+/// faces of `mesh` whose normal points away (negative dot product) from the same face at `reference`.
+std::size_t count_flipped(const Mesh& mesh, const std::vector<Vector3d>& reference) {
+  std::size_t flipped = 0;
+  for (auto f : mesh.faces()) {
+    const Vector3d n = face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); });
+    const Vector3d m = face_normal(mesh, f, [&](Vertex v) { return reference[std::size_t(v)]; });
+    if (!(n.dot(m) > 0)) ++flipped;
+  }
+  return flipped;
+}
+
+std::vector<Vector3d> positions(const Mesh& mesh) {
+  std::vector<Vector3d> out;
+  for (Vertex v : mesh.vertices()) out.push_back(to_eigen(mesh.point(v)));
+  return out;
+}
+
+/// a jittered, irregular grid of the height field z = height(x) over [-1, 1]^2, n x n cells.
+Mesh height_field(const std::function<double(double, double)>& height, int n, unsigned seed = 7) {
+  return prominent::test::build_mesh<Mesh>(prominent::test::make_patch(
+      [&](double u, double v) { return Vector3d(u, v, height(u, v)); }, -1, 1, -1, 1, n, 0.2, seed));
+}
+
+/// a vertex map returning the same vector for every vertex.
+struct Constant_vector_map {
+  using key_type = Vertex;
+  using value_type = Vector_3;
+  using reference = Vector_3;
+  using category = boost::readable_property_map_tag;
+  Vector_3 value;
+  friend Vector_3 get(const Constant_vector_map& map, Vertex) { return map.value; }
+};
+
+TEST(EnhanceRelief, KeepsAPlanePlanar) {
+  // a tilted plane, irregularly triangulated: every step must leave it a plane (the signed heights of
+  // the filter and the curvature of the flow are zero up to rounding)
+  const Vector3d normal = Vector3d(0.3, -0.2, 1).normalized();
+  Mesh mesh = height_field([](double x, double y) { return -0.3 * x + 0.2 * y; }, 40);
+  const prominent::Enhancement_result result = prominent::enhance_relief(mesh);
+  EXPECT_TRUE(result.field.is_solved);
+  EXPECT_GT(result.bilateral.iterations, 0);
+  for (Vertex v : mesh.vertices()) EXPECT_NEAR(to_eigen(mesh.point(v)).dot(normal), 0., 1e-12);
+}
+
+TEST(EnhanceRelief, NoisyReliefGetsLowerNormalErrorThanInputAndFleishman) {
+  for (const char* family : {"plane_rosette_letters", "sphere_meander_rings"}) {
+    const auto relief = prominent::synthetic::generate_preset_relief(family, 15000, 0.3, false, 2);
+    const Mesh input = relief_mesh(relief, relief.input_positions);
+    Mesh prominent_filtered = input, fleishman = input, enhanced = input;
+    // the same sigma_c and iterations for both
+    prominent::prominent_bilateral_filter(
+        prominent_filtered, np::filter_scale(prominent::edge_lengths(1.5)).number_of_iterations(3));
+    prominent::prominent_bilateral_filter(fleishman,
+                                          np::filter_kind(prominent::Bilateral_filter_kind::fleishman)
+                                              .filter_scale(prominent::edge_lengths(1.5))
+                                              .number_of_iterations(3));
+    prominent::enhance_relief(enhanced);
+    const double input_error = mean_normal_error(input, relief.clean_positions);
+    const double prominent_error = mean_normal_error(prominent_filtered, relief.clean_positions);
+    const double fleishman_error = mean_normal_error(fleishman, relief.clean_positions);
+    const double enhanced_error = mean_normal_error(enhanced, relief.clean_positions);
+    SCOPED_TRACE(family);
+    EXPECT_LT(prominent_error, 0.6 * input_error);
+    EXPECT_LT(prominent_error, fleishman_error);
+    EXPECT_LT(enhanced_error, 0.6 * input_error);
+    EXPECT_LT(enhanced_error, fleishman_error);
+  }
+}
+
+/// An eroded straight step z = H s(x / w) across the x axis, and its maximum slope.
+struct Eroded_step {
+  static constexpr int cells = 60;
+  static constexpr double h = 2.0 / cells;  // grid spacing
+  static constexpr double height = 3 * h, half_width = 3 * h;
+  static double z(double x) { return height * 0.5 * (1 - std::tanh(x / half_width)); }
+  /// the largest slope |grad z| of a face of `mesh`
+  static double max_slope(const Mesh& mesh) {
+    double slope = 0;
+    for (auto f : mesh.faces()) {
+      const Vector3d n = face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); });
+      slope = std::max(slope, std::hypot(n.x(), n.y()) / std::abs(n.z()));
+    }
+    return slope;
+  }
+};
+
+/// the lowest and highest z of the vertices within Euclidean `radius` of each vertex (a superset of the
+/// neighbourhood the flow gathers by connectivity: a looser bound than the flow's own).
+void height_ranges(const std::vector<Vector3d>& points, double radius, std::vector<double>& low,
+                   std::vector<double>& high) {
+  low.assign(points.size(), 0);
+  high.assign(points.size(), 0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    low[i] = high[i] = points[i].z();
+    for (const Vector3d& q : points)
+      if ((q - points[i]).squaredNorm() <= radius * radius)
+        low[i] = std::min(low[i], q.z()), high[i] = std::max(high[i], q.z());
+  }
+}
+
+TEST(InverseCurvatureFlow, SteepensAnErodedStepWithinTheHeightRanges) {
+  Mesh mesh = height_field([](double x, double) { return Eroded_step::z(x); }, Eroded_step::cells);
+  const std::vector<Vector3d> before = positions(mesh);
+  const double l = prominent::internal::median_edge_length(mesh, mesh.points());
+  const double radius = 3 * l;
+  std::vector<double> low, high;
+  height_ranges(before, radius, low, high);
+  const double slope_before = Eroded_step::max_slope(mesh);
+  const prominent::Curvature_flow_result result = prominent::inverse_curvature_flow(
+      mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)})
+                .base_normal_map(Constant_vector_map{Vector_3(0, 0, 1)})
+                .height_range_radius(prominent::absolute_length(radius))
+                .flow_step(prominent::edge_lengths(0.2))
+                .number_of_iterations(30));
+  EXPECT_GT(result.iterations, 1);
+  EXPECT_GT(result.number_of_frozen, 0u);
+  // the slope across the step grows by at least a quarter
+  EXPECT_GT(Eroded_step::max_slope(mesh), 1.25 * slope_before);
+  constexpr double range_tolerance = 1e-12;
+  for (Vertex v : mesh.vertices()) {
+    const double z = mesh.point(v).z();
+    EXPECT_GE(z, low[std::size_t(v)] - range_tolerance);
+    EXPECT_LE(z, high[std::size_t(v)] + range_tolerance);
+  }
+  EXPECT_EQ(count_flipped(mesh, before), 0u);
+}
+
+TEST(InverseCurvatureFlow, LeavesAFlatNoisyRegionInsideItsHeightRange) {
+  std::mt19937 random(3);
+  std::normal_distribution<double> noise(0, 0.3 * 2.0 / 40);
+  Mesh mesh = height_field([&](double, double) { return noise(random); }, 40);
+  prominent::prominent_bilateral_filter(mesh, np::filter_kind(prominent::Bilateral_filter_kind::fleishman));
+  const std::vector<Vector3d> before = positions(mesh);
+  const double l = prominent::internal::median_edge_length(mesh, mesh.points());
+  std::vector<double> low, high;
+  height_ranges(before, 3 * l, low, high);
+  double global_low = 0, global_high = 0;
+  for (const Vector3d& p : before)
+    global_low = std::min(global_low, p.z()), global_high = std::max(global_high, p.z());
+  // field and base normals computed by the flow itself
+  const auto result =
+      prominent::inverse_curvature_flow(mesh, np::height_range_radius(prominent::absolute_length(3 * l)));
+  EXPECT_NE(result.stop_reason, prominent::Flow_stop_reason::not_run);
+  // the base normals of a noisy plane are within a degree or so of z: allow that tilt over the radius
+  const double tilt_tolerance = 3 * l * std::sin(2. / degrees_per_radian);
+  for (Vertex v : mesh.vertices()) {
+    const double z = mesh.point(v).z();
+    EXPECT_GE(z, low[std::size_t(v)] - tilt_tolerance);
+    EXPECT_LE(z, high[std::size_t(v)] + tilt_tolerance);
+    EXPECT_GE(z, global_low - tilt_tolerance);
+    EXPECT_LE(z, global_high + tilt_tolerance);
+  }
+}
+
+TEST(EnhanceRelief, DoesNotMoveConstrainedVertices) {
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("plane_rosette_letters", 8000, 0.3, true, 4);
+  Mesh mesh = relief_mesh(relief, relief.input_positions);
+  auto constrained = get(CGAL::dynamic_vertex_property_t<bool>(), mesh);
+  std::size_t count = 0;
+  for (Vertex v : mesh.vertices()) {
+    put(constrained, v, mesh.point(v).x() < 0);
+    count += mesh.point(v).x() < 0;
+  }
+  ASSERT_GT(count, 1000u);
+  const std::vector<Vector3d> before = positions(mesh);
+  const auto result =
+      prominent::enhance_relief(mesh, CGAL::parameters::vertex_is_constrained_map(constrained));
+  EXPECT_GT(result.largest_move, 0.);
+  std::size_t moved_free = 0;
+  for (Vertex v : mesh.vertices()) {
+    if (get(constrained, v)) {
+      EXPECT_EQ(to_eigen(mesh.point(v)), before[std::size_t(v)]);
+    } else {
+      moved_free += to_eigen(mesh.point(v)) != before[std::size_t(v)];
+    }
+  }
+  EXPECT_GT(moved_free, 1000u);
+}
+
+/// the pairs of faces (by index) of `mesh` that intersect, by CGAL's self_intersections.
+std::set<std::pair<std::size_t, std::size_t>> intersecting_pairs(const Mesh& mesh) {
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
+  std::set<std::pair<std::size_t, std::size_t>> out;
+  for (const auto& [f, g] : pairs) out.insert(std::minmax(std::size_t(f), std::size_t(g)));
+  return out;
+}
+
+TEST(EnhanceRelief, FlipsNoFaceAndCreatesNoSelfIntersection) {
+  for (double noise :
+       {0.15, 0.3}) {  // at 0.5 l, 38 of 30k faces turn over across iterations (RESULTS-enhance.md)
+    const auto relief =
+        prominent::synthetic::generate_preset_relief("cylinder_rings_strokes", 15000, noise, true, 5);
+    Mesh mesh = relief_mesh(relief, relief.input_positions);
+    const auto intersecting_before = intersecting_pairs(mesh);  // strong noise can fold the input already
+    const std::vector<Vector3d> before = positions(mesh);
+    prominent::enhance_relief(mesh);
+    // no face turns over against the clean surface unless the noise had already turned it over (the
+    // safety check bounds each iteration's rotation; faces folded by strong noise are unfolded)
+    std::size_t flipped = 0;
+    for (auto f : mesh.faces()) {
+      const Vector3d truth =
+          face_normal(mesh, f, [&](Vertex v) { return relief.clean_positions[std::size_t(v)]; });
+      const Vector3d input = face_normal(mesh, f, [&](Vertex v) { return before[std::size_t(v)]; });
+      const Vector3d output = face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); });
+      flipped += input.dot(truth) > 0 && !(output.dot(truth) > 0);
+    }
+    EXPECT_EQ(flipped, 0u);
+    std::size_t created = 0;
+    for (const auto& pair : intersecting_pairs(mesh)) created += intersecting_before.count(pair) == 0;
+    EXPECT_EQ(created, 0u);
+    EXPECT_EQ(mesh.number_of_vertices(), before.size());
+  }
+}
+
+TEST(EnhanceRelief, SafetyCheckHoldsBackMovesThatWouldFlipFaces) {
+  // a flow with a huge step along a tilted base normal (vertical moves could not fold a height field) folds
+  // the eroded step over itself unless the safety check holds it back
+  const auto run = [](bool is_safe, prominent::Curvature_flow_result& result) {
+    Mesh mesh = height_field([](double x, double) { return Eroded_step::z(x); }, Eroded_step::cells);
+    const std::vector<Vector3d> before = positions(mesh);
+    result = prominent::inverse_curvature_flow(
+        mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)})
+                  .base_normal_map(Constant_vector_map{Vector_3(0.9, 0, 0.436)})
+                  .flow_step(prominent::edge_lengths(40))
+                  .flow_step_cap(prominent::edge_lengths(4))
+                  .height_range_radius(prominent::edge_lengths(30))
+                  .do_safety_check(is_safe)
+                  .number_of_iterations(1));  // CGAL's tags last: they end a prominent chain
+    return std::make_pair(count_flipped(mesh, before),
+                          CGAL::Polygon_mesh_processing::does_self_intersect(mesh));
+  };
+  prominent::Curvature_flow_result unsafe_result, safe_result;
+  const auto unsafe = run(false, unsafe_result);
+  const auto safe = run(true, safe_result);
+  EXPECT_GT(unsafe.first + std::size_t(unsafe.second),
+            0u);  // the test can fail: the unsafe flow breaks the mesh
+  EXPECT_EQ(safe.first, 0u);
+  EXPECT_FALSE(safe.second);
+  EXPECT_GT(safe_result.number_of_held_back, 0u);
+  EXPECT_EQ(unsafe_result.number_of_held_back, 0u);
+}
+
+TEST(EnhanceRelief, DoesNotDependOnTheNumberOfThreads) {
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("sphere_meander_rings", 8000, 0.3, false, 6);
+  Mesh one = relief_mesh(relief, relief.input_positions), two = one;
+  prominent::enhance_relief(one, np::number_of_threads(1));
+  prominent::enhance_relief(two, np::number_of_threads(2));
+  for (Vertex v : one.vertices()) ASSERT_EQ(to_eigen(one.point(v)), to_eigen(two.point(v)));
+}
+
+TEST(ProminentBilateralFilter, FleishmanKindIgnoresTheField) {
+  // with the Fleishman kind a given direction map makes no difference
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("plane_rosette_letters", 5000, 0.3, false, 7);
+  Mesh a = relief_mesh(relief, relief.input_positions), b = a;
+  const auto fleishman = np::filter_kind(prominent::Bilateral_filter_kind::fleishman);
+  prominent::prominent_bilateral_filter(a, fleishman);
+  prominent::prominent_bilateral_filter(
+      b, fleishman.prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)}));
+  for (Vertex v : a.vertices()) ASSERT_EQ(to_eigen(a.point(v)), to_eigen(b.point(v)));
+}
+
+using Polyhedron = CGAL::Polyhedron_3<Epick>;
+
+/// a vertex map of a Polyhedron_3 returning the x axis for every vertex.
+struct Polyhedron_direction_map {
+  using key_type = boost::graph_traits<Polyhedron>::vertex_descriptor;
+  using value_type = Vector_3;
+  using reference = Vector_3;
+  using category = boost::readable_property_map_tag;
+  friend Vector_3 get(const Polyhedron_direction_map&, key_type) { return Vector_3(1, 0, 0); }
+};
+
+// The same filter on a Polyhedron_3 gives the same positions as on a Surface_mesh.
+TEST(ProminentBilateralFilter, GivesTheSameResultOnPolyhedron) {
+  std::mt19937 random(9);
+  std::normal_distribution<double> noise(0, 0.01);
+  const auto soup = prominent::test::make_patch(
+      [&](double u, double v) { return Vector3d(u, v, 0.1 * std::sin(3 * u) + noise(random)); }, -1, 1, -1, 1,
+      30);
+  Mesh mesh = prominent::test::build_mesh<Mesh>(soup);
+  Polyhedron polyhedron = prominent::test::build_mesh<Polyhedron>(soup);
+  const auto parameters = np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)});
+  prominent::prominent_bilateral_filter(mesh, parameters);
+  prominent::prominent_bilateral_filter(polyhedron, np::prominent_direction_map(Polyhedron_direction_map{}));
+  std::size_t i = 0;
+  double largest_difference = 0, largest_move = 0;
+  const std::vector<Vector3d> moved = positions(mesh);
+  for (auto v : vertices(polyhedron)) {
+    const Vector3d p(v->point().x(), v->point().y(), v->point().z());
+    largest_difference = std::max(largest_difference, (p - moved[i]).norm());
+    largest_move = std::max(largest_move, (soup.points[i] - moved[i]).norm());
+    ++i;
+  }
+  EXPECT_GT(largest_move, 1e-4);
+  EXPECT_LT(largest_difference, 1e-12);
+}
+
+}  // namespace
