@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
     for (const auto& pair : after) created += before.count(pair) == 0;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("| %s | %zu | %zu | %zu | %zu | %zu | %zu | %.4g | %.1f s |\n",
-                (name.empty() ? input_path : name).c_str(), output.number_of_vertices(), flipped, degenerate,
-                before.size(), after.size(), created, largest_move, seconds);
+                (name.empty() ? input_path : name).c_str(), std::size_t(output.number_of_vertices()), flipped,
+                degenerate, before.size(), after.size(), created, largest_move, seconds);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "enhance_check: %s\n", error.what());
     return 1;

@@ -23,7 +23,9 @@ struct Enhance_options {
   Field_options field;
   surface_mesh::Enhance_settings settings;  ///< the library's defaults; lengths and names set from the text
   std::string filter_scale, flow_step, flow_step_cap, height_range_radius;
-  std::string flow_iterations = "auto";
+  std::string flow_iterations = internal::default_flow_iterations == internal::automatic_iterations
+                                    ? std::string("auto")
+                                    : std::to_string(internal::default_flow_iterations);
   std::string steps = "bilateral,flow";
   std::string filter;  ///< a key of `filter_names`
   Common_options common;

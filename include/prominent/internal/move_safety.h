@@ -9,7 +9,7 @@
 // has none, so this terminates. The decisions do not depend on the order of the work, hence not on the
 // number of threads. Connectivity is never touched.
 //
-// Self-intersections are searched between a face and the faces of its 2-ring that share no vertex with it:
+// Self-intersections are searched between a face and the faces of its 2-ring that share at most a vertex:
 // the moves of one step are a fraction of an edge length, so a new contact can only arise between faces
 // that are that close. Pairs that already intersected before the moves are not new and are ignored.
 
@@ -36,10 +36,19 @@ class Move_safety {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Point = Kernel::Point_3;
   using Triangle = Kernel::Triangle_3;
+  using Segment = Kernel::Segment_3;
 
  public:
   /// prepares the candidate face pairs of `flat` (its connectivity; positions are passed to `apply`).
-  Move_safety(const FlatMesh& flat, int threads) : flat_(flat), threads_(threads) { build_pairs(); }
+  Move_safety(const FlatMesh& flat, int threads) : flat_(flat), threads_(threads) {
+    build_pairs();
+    reference_normals_.resize(flat.triangles.size());
+    reference_orientations_.resize(flat.triangles.size());
+    for (Index f = 0; f < flat.triangles.size(); ++f) {
+      reference_normals_[f] = unit_normal(flat.points, f);
+      reference_orientations_[f] = orientation_against(flat.points, f, reference_normals_[f]);
+    }
+  }
 
   /// applies the moves `proposed` (new positions, equal to `points` where a vertex does not move) to
   /// `points`, holding back the vertices whose move would flip a face or create a self-intersection;
@@ -99,23 +108,33 @@ class Move_safety {
     out.erase(std::unique(out.begin(), out.end()), out.end());
   }
 
-  // a face flips when its new orientation, against its old normal, differs from the old one (a new
-  // degenerate face counts as flipped); a face degenerate before the move has no normal to flip against.
+  // the unit normal of face f at `points`, zero when it is degenerate
+  Eigen::Vector3d unit_normal(const std::vector<Eigen::Vector3d>& points, Index f) const {
+    const auto& t = flat_.triangles[f];
+    const Eigen::Vector3d normal = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+    const double length = normal.norm();
+    return length > 0 && std::isfinite(length) ? Eigen::Vector3d(normal / length) : Eigen::Vector3d::Zero();
+  }
+
+  // the orientation of face f at `points` against the direction `unit` (exact)
+  CGAL::Orientation orientation_against(const std::vector<Eigen::Vector3d>& points, Index f,
+                                        const Eigen::Vector3d& unit) const {
+    if (unit.isZero()) return CGAL::COPLANAR;
+    const auto& t = flat_.triangles[f];
+    return CGAL::orientation(point(points[t[0]]), point(points[t[1]]), point(points[t[2]]),
+                             point(points[t[0]] + unit));
+  }
+
+  // a face flips when its new orientation, against its normal before the move, differs from the old one,
+  // or, against its normal in the input of the run, from the input's (so that small rotations cannot add
+  // up to a turn-over); a new degenerate face counts as flipped. A face degenerate before has no normal.
   bool is_flipped(const std::vector<Eigen::Vector3d>& old_points, const std::vector<Eigen::Vector3d>& points,
                   Index f) const {
-    const auto& t = flat_.triangles[f];
-    const Eigen::Vector3d& a = old_points[t[0]];
-    const Eigen::Vector3d normal = (old_points[t[1]] - a).cross(old_points[t[2]] - a);
-    const double length = normal.norm();
-    if (!(length > 0) || !std::isfinite(length)) return false;
-    const Eigen::Vector3d unit = normal / length;
-    const CGAL::Orientation before =
-        CGAL::orientation(point(a), point(old_points[t[1]]), point(old_points[t[2]]), point(a + unit));
-    if (before == CGAL::COPLANAR) return false;
-    const Eigen::Vector3d& a_new = points[t[0]];
-    const CGAL::Orientation after =
-        CGAL::orientation(point(a_new), point(points[t[1]]), point(points[t[2]]), point(a_new + unit));
-    return after != before;
+    const Eigen::Vector3d unit = unit_normal(old_points, f);
+    const CGAL::Orientation before = orientation_against(old_points, f, unit);
+    if (before != CGAL::COPLANAR && orientation_against(points, f, unit) != before) return true;
+    const CGAL::Orientation reference = reference_orientations_[f];
+    return reference != CGAL::COPLANAR && orientation_against(points, f, reference_normals_[f]) != reference;
   }
 
   static bool boxes_overlap(const std::vector<Eigen::Vector3d>& points, const std::array<Index, 3>& s,
@@ -130,12 +149,21 @@ class Move_safety {
     return true;
   }
 
+  // whether faces s and t intersect beyond what they share: faces sharing one vertex intersect when an
+  // edge of one opposite the shared vertex meets the other (exact predicates)
   static bool do_intersect(const std::vector<Eigen::Vector3d>& points, const std::array<Index, 3>& s,
                            const std::array<Index, 3>& t) {
     if (!boxes_overlap(points, s, t)) return false;
     const Triangle first(point(points[s[0]]), point(points[s[1]]), point(points[s[2]]));
     const Triangle second(point(points[t[0]]), point(points[t[1]]), point(points[t[2]]));
     if (first.is_degenerate() || second.is_degenerate()) return false;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (s[i] == t[j]) {
+          const Segment opposite_first(point(points[s[(i + 1) % 3]]), point(points[s[(i + 2) % 3]]));
+          const Segment opposite_second(point(points[t[(j + 1) % 3]]), point(points[t[(j + 2) % 3]]));
+          return CGAL::do_intersect(opposite_first, second) || CGAL::do_intersect(opposite_second, first);
+        }
     return CGAL::do_intersect(first, second);
   }
 
@@ -147,7 +175,7 @@ class Move_safety {
   }
 
   // for every face f, the faces g > f of its 2-ring (incident to a neighbour of a vertex of f) that share
-  // no vertex with f
+  // at most one vertex with f (edge-adjacent faces cannot cross without one of them turning over)
   void build_pairs() {
     const std::size_t m = flat_.triangles.size();
     std::vector<std::vector<Index>> blocks((m + block_size - 1) / block_size);
@@ -166,9 +194,9 @@ class Move_safety {
               const Index g = flat_.vertex_faces[q];
               if (g <= f) continue;
               const auto& u = flat_.triangles[g];
-              bool shares = false;
-              for (Index x : u) shares = shares || x == t[0] || x == t[1] || x == t[2];
-              if (!shares) candidates.push_back(g);
+              int shared = 0;
+              for (Index x : u) shared += x == t[0] || x == t[1] || x == t[2];
+              if (shared < 2) candidates.push_back(g);
             }
           }
         std::sort(candidates.begin(), candidates.end());
@@ -194,6 +222,8 @@ class Move_safety {
   const FlatMesh& flat_;
   int threads_;
   std::vector<Index> pair_offsets_, pairs_;
+  std::vector<Eigen::Vector3d> reference_normals_;  ///< unit face normals of the input of the run
+  std::vector<CGAL::Orientation> reference_orientations_;
 };
 
 }  // namespace prominent::internal
