@@ -255,8 +255,9 @@ std::set<std::pair<std::size_t, std::size_t>> intersecting_pairs(const Mesh& mes
 }
 
 TEST(EnhanceRelief, FlipsNoFaceAndCreatesNoSelfIntersection) {
-  for (double noise :
-       {0.15, 0.3}) {  // at 0.5 l, 38 of 30k faces turn over across iterations (RESULTS-enhance.md)
+  // (at 0.5 l, ~37 of 30k faces end more than 90 degrees from the clean normal although neither the input
+  // nor any iteration turned them over: their noisy input normal was already tens of degrees off)
+  for (double noise : {0.15, 0.3}) {
     const auto relief =
         prominent::synthetic::generate_preset_relief("cylinder_rings_strokes", 15000, noise, true, 5);
     Mesh mesh = relief_mesh(relief, relief.input_positions);
