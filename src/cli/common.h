@@ -50,6 +50,8 @@ Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 /// registers `prominent curves`.
 Command add_curves_command(CLI::App& app);
+/// registers `prominent enhance`.
+Command add_enhance_command(CLI::App& app);
 
 /// Options every mesh-processing subcommand takes.
 struct Common_options {

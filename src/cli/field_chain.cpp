@@ -36,16 +36,6 @@ CLI::Validator finite_number_in(double low, double high) {
       "NUMBER in " + range, "finite number");
 }
 
-namespace {
-
-/// returns the name of `value` in `names`.
-template <typename Value>
-std::string name_of(const std::map<std::string, Value>& names, Value value) {
-  for (const auto& [name, v] : names)
-    if (v == value) return name;
-  return "?";
-}
-
 /// returns `length` as the command line writes it: "6l" or "0.25".
 std::string length_text(const Length& length) {
   std::ostringstream out;
@@ -62,7 +52,6 @@ std::string percent(std::size_t count, std::size_t total) {
 }
 
 /// returns the output columns, exactly the documented properties of `prominent field`, in their order.
-}  // namespace
 
 io::Vertex_table make_field_table(const surface_mesh::Field_values& values) {
   const std::size_t n = values.differential_quantities.size();
@@ -97,11 +86,9 @@ io::Vertex_table make_field_table(const surface_mesh::Field_values& values) {
   return table;
 }
 
-namespace {
-
 /// prints the resolved parameters of the chain.
-void print_parameters(const Messages& messages, const surface_mesh::Field_settings& settings,
-                      const Prominent_field_result& result) {
+void print_field_parameters(const Messages& messages, const surface_mesh::Field_settings& settings,
+                            const Prominent_field_result& result) {
   const double l = result.median_edge_length;
   std::ostringstream line;
   line.precision(6);
@@ -139,7 +126,7 @@ void print_parameters(const Messages& messages, const surface_mesh::Field_settin
 }
 
 /// prints what the chain did: the branches of Eq. 2 and Eq. 4, the solve, and what went wrong where.
-void print_summary(const Messages& messages, const Prominent_field_result& result) {
+void print_field_summary(const Messages& messages, const Prominent_field_result& result) {
   const std::size_t n = result.number_of_vertices;
   const auto& a = result.alpha_branches;
   const auto& b = result.beta_branches;
@@ -172,8 +159,6 @@ void print_summary(const Messages& messages, const Prominent_field_result& resul
   warn(field.number_of_degenerate_corners, "degenerate triangle corners (cotangent dropped)");
   for (const std::string& warning : warnings) messages.print("  warning: " + warning);
 }
-
-}  // namespace
 
 void add_field_chain_options(CLI::App& command, Field_chain_options& options) {
   command.add_option("--rings", options.settings.rings, "k-ring neighbourhood of the jet fit")
@@ -259,8 +244,8 @@ surface_mesh::Field_values run_field_chain(const io::Mesh& mesh, const std::stri
   if (values.prominent_directions.size() != mesh.number_of_vertices())
     throw std::runtime_error("the field has " + std::to_string(values.prominent_directions.size()) +
                              " values for " + std::to_string(mesh.number_of_vertices()) + " vertices");
-  print_parameters(messages, settings, result);
-  print_summary(messages, result);
+  print_field_parameters(messages, settings, result);
+  print_field_summary(messages, result);
   if (!result.is_solved) {
     std::ostringstream error;
     error.precision(3);

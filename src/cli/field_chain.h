@@ -38,6 +38,24 @@ surface_mesh::Field_values run_field_chain(const io::Mesh& mesh, const std::stri
 /// returns the columns `prominent field` writes, in their documented order.
 io::Vertex_table make_field_table(const surface_mesh::Field_values& values);
 
+/// prints the resolved parameters of the chain.
+void print_field_parameters(const Messages& messages, const surface_mesh::Field_settings& settings,
+                            const Prominent_field_result& result);
+/// prints what the chain did: the branches of Eq. 2 and Eq. 4, the solve, and what went wrong where.
+void print_field_summary(const Messages& messages, const Prominent_field_result& result);
+
+/// returns the name of `value` in `names`.
+template <typename Value>
+std::string name_of(const std::map<std::string, Value>& names, Value value) {
+  for (const auto& [name, v] : names)
+    if (v == value) return name;
+  return "?";
+}
+/// returns `length` as the command line writes it: "8l" or "0.25".
+std::string length_text(const Length& length);
+/// returns `count` as a percentage of `total`, e.g. "12.5%".
+std::string percent(std::size_t count, std::size_t total);
+
 /// returns a CLI11 validator accepting a finite number in [low, high].
 CLI::Validator finite_number_in(double low, double high);
 inline constexpr double unbounded = std::numeric_limits<double>::infinity();
