@@ -14,8 +14,15 @@ cmake --build "$build" -j "$jobs" --target prominent_cli make_relief
 mkdir -p "$out"
 
 sample="$out/sample_relief.ply"
+prominent="$build/bin/prominent"
 "$build/bin/make_relief" --preset plane_rosette_letters --vertices 100000 --noise 0.3 --seed 1 -o "$sample"
-"$build/bin/prominent" info "$sample"
-"$build/bin/prominent" curvature "$sample" -o "$out/sample_curvature.ply"
-"$build/bin/prominent" field "$sample" -o "$out/sample_field.ply"
-echo "demo: wrote $sample, $out/sample_curvature.ply and $out/sample_field.ply"
+"$prominent" info "$sample"
+"$prominent" field "$sample" -o "$out/sample_field.ply"
+"$prominent" enhance "$sample" -o "$out/sample_enhanced.ply"
+"$prominent" color "$out/sample_enhanced.ply" -o "$out/sample_colored.ply"
+"$prominent" compare "$out/sample_enhanced.ply" -o "$out/sample_compare.png"
+"$prominent" render "$sample" -o "$out/sample_before.png" --size 1200x900 --color-by none --lighting lambert --elevation 35
+"$prominent" render "$out/sample_enhanced.ply" -o "$out/sample_after.png" --size 1200x900 --color-by none --lighting lambert --elevation 35
+echo "demo: wrote in $out: sample_relief.ply (the input), sample_field.ply (the prominent field),"
+echo "  sample_enhanced.ply (the enhanced relief), sample_colored.ply (its prominent coloring),"
+echo "  sample_compare.png (original / mean / maximal / prominent), sample_before.png and sample_after.png"
