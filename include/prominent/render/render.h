@@ -153,8 +153,8 @@ Image make_sheet(const std::vector<Image>& images, const std::vector<std::string
 /// (colours weighted by alpha): anti-aliasing by supersampling. \pre the sizes are multiples of `factor`
 Image downsample(const Image& image, int factor);
 
-/// writes `image` as an 8-bit PNG (grey when opaque and grey, RGB when opaque, RGBA otherwise). Atomic (temporary file, then
-/// rename). Throws `std::runtime_error` naming the file on failure.
+/// writes `image` as an 8-bit PNG (grey when opaque and grey, RGB when opaque, RGBA otherwise). Atomic
+/// (temporary file, then rename). Throws `std::runtime_error` naming the file on failure.
 void write_png(const std::string& path, const Image& image);
 /// reads an 8-bit grey, RGB or RGBA PNG (for tests). Throws `std::runtime_error` on failure.
 Image read_png(const std::string& path);

@@ -40,11 +40,11 @@ struct Field_settings {
 struct Field_values {
   std::vector<Differential_quantities<Kernel>> differential_quantities;  ///< normals, k1, k2, t1, t2, b
   std::vector<Kernel::Vector_3> base_normals;
-  std::vector<Kernel::Vector_3> relief_directions;     ///< g
-  std::vector<double> relief_residuals;                ///< eps_r in [0, 1]
-  std::vector<double> relief_strengths;   ///< height variation of the fitted step (mesh units)
+  std::vector<Kernel::Vector_3> relief_directions;  ///< g
+  std::vector<double> relief_residuals;             ///< eps_r in [0, 1]
+  std::vector<double> relief_strengths;             ///< height variation of the fitted step (mesh units)
   std::vector<double> relief_curvatures;  ///< kappa(g) of the height image fit; relief edges: its zeros
-  std::vector<double> alphas, betas;                   ///< Eq. 2 and Eq. 4
+  std::vector<double> alphas, betas;      ///< Eq. 2 and Eq. 4
   std::vector<Kernel::Vector_3> prominent_directions;  ///< unit tangent vectors, a line field
   std::vector<double> prominent_curvatures;            ///< kappa(s), convex-positive
   Prominent_field_result result;
