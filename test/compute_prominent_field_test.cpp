@@ -102,7 +102,7 @@ TEST_P(ProminentFieldOnReliefs, IsPerpendicularToFeaturesUnitAndTangent) {
   const Mesh mesh = relief_mesh(relief, relief.input_positions);
   const Field_run run = run_field(mesh);
   EXPECT_TRUE(run.result.is_solved);
-  EXPECT_LT(run.result.field.relative_residual, 1e-5);
+  EXPECT_LE(run.result.field.relative_residual, prominent::default_solver_tolerance);
   EXPECT_LT(median_feature_error(relief, run.field), feature_median_tolerance_degrees);
   for (std::size_t i = 0; i < run.field.size(); ++i) {
     EXPECT_NEAR(run.field[i].norm(), 1., 1e-9);
@@ -113,6 +113,23 @@ TEST_P(ProminentFieldOnReliefs, IsPerpendicularToFeaturesUnitAndTangent) {
 INSTANTIATE_TEST_SUITE_P(Families, ProminentFieldOnReliefs,
                          ::testing::Values("plane_rosette_letters", "cylinder_rings_strokes",
                                            "sphere_meander_rings"));
+
+// The default tolerance of the field's CG is loose enough to save iterations and tight enough not to
+// matter: the field moves by far less than its ~2-degree error against the truth (100k vertices: 0.011
+// degrees at most, benchmark/RESULTS-field.md §8).
+TEST(ProminentField, DefaultSolverToleranceMovesTheFieldByLessThanATenthOfADegree) {
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("plane_rosette_letters", 20000, 0.3, false, 5);
+  const Mesh mesh = relief_mesh(relief, relief.input_positions);
+  const Field_run loose = run_field(mesh);
+  const Field_run tight = run_field(mesh, prominent::parameters::solver_tolerance(1e-10));
+  ASSERT_TRUE(loose.result.is_solved && tight.result.is_solved);
+  EXPECT_LT(loose.result.field.iterations, tight.result.field.iterations);
+  double worst = 0;
+  for (std::size_t i = 0; i < loose.field.size(); ++i)
+    worst = std::max(worst, line_angle_degrees(loose.field[i], tight.field[i]));
+  EXPECT_LT(worst, 0.1);
+}
 
 TEST(ProminentField, IsSmoothAwayFromFeatures) {
   const auto relief =

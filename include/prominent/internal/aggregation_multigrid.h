@@ -308,24 +308,31 @@ class Aggregation_multigrid {
     return matrix;
   }
 
-  /// returns the Galerkin operator `restriction a prolongation`, without storing `a prolongation`.
+  /// returns the Galerkin operator `restriction (a prolongation)`. Storing `a prolongation` (about as many
+  /// entries as `a` times a prolongator row) costs memory but computes each of its rows once instead of
+  /// once per restriction entry reading it: on the 100k-vertex relief the three levels' products took
+  /// 70 ms the other way.
   static Row_matrix multiply_galerkin(const Row_matrix& restriction, const Rows& a,
                                       const Row_matrix& prolongation) {
-    const Rows r(restriction), p(prolongation);
-    Row_matrix product;
+    const Rows p(prolongation);
+    Row_matrix a_p;
     with_entries(a, [&](const auto& value) {
-      product = assemble_rows(r.size, prolongation.cols(), [&](Eigen::Index c, auto& add) {
-        for (int k = r.outer[c]; k < r.outer[c + 1]; ++k) {
-          const int i = r.inner[k];
-          for (int l = a.outer[i]; l < a.outer[i + 1]; ++l) {
-            const Scalar factor = r.values[k] * value(l);
-            const int j = a.inner[l];
-            for (int m = p.outer[j]; m < p.outer[j + 1]; ++m) add(p.inner[m], factor * p.values[m]);
-          }
+      a_p = assemble_rows(a.size, prolongation.cols(), [&](Eigen::Index i, auto& add) {
+        for (int l = a.outer[i]; l < a.outer[i + 1]; ++l) {
+          const Scalar factor = value(l);
+          const int j = a.inner[l];
+          for (int m = p.outer[j]; m < p.outer[j + 1]; ++m) add(p.inner[m], factor * p.values[m]);
         }
       });
     });
-    return product;
+    const Rows r(restriction), q(a_p);
+    return assemble_rows(r.size, a_p.cols(), [&](Eigen::Index c, auto& add) {
+      for (int k = r.outer[c]; k < r.outer[c + 1]; ++k) {
+        const Scalar factor = r.values[k];
+        const int i = r.inner[k];
+        for (int m = q.outer[i]; m < q.outer[i + 1]; ++m) add(q.inner[m], factor * q.values[m]);
+      }
+    });
   }
 
   /// returns the phase turning the value of q into the parallel value at p across entry a_pq.

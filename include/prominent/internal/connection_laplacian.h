@@ -9,9 +9,11 @@
 // theta_jp = -theta_pj up to rounding.
 
 #include <prominent/internal/flat_mesh.h>
+#include <prominent/internal/parallel.h>
 #include <prominent/internal/tangent_frame.h>
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace prominent::internal {
@@ -34,34 +36,45 @@ std::size_t neighbor_position(const FlatMesh& flat, Index i, Index j) {
   return std::size_t(-1);
 }
 
-/// computes cotangent weights and connection angles for the frames (`u[i]`, `normals[i]`).
+/// computes cotangent weights and connection angles for the frames (`u[i]`, `normals[i]`), one row of
+/// the CSR adjacency at a time, in parallel: row p sums, over the triangles around p, the cotangent of
+/// the corner facing each edge (p, q), in triangle order, so results do not depend on the thread count.
 template <typename FlatMesh>
 Connection make_connection(const FlatMesh& flat, const std::vector<Eigen::Vector3d>& normals,
                            const std::vector<Eigen::Vector3d>& u) {
   Connection connection;
   connection.weights.assign(flat.neighbors.size(), 0.);
   connection.angles.assign(flat.neighbors.size(), 0.);
-  for (const auto& t : flat.triangles)
-    for (int corner = 0; corner < 3; ++corner) {
-      const Index a = t[corner], b = t[(corner + 1) % 3], c = t[(corner + 2) % 3];
-      const Eigen::Vector3d e1 = flat.points[b] - flat.points[a], e2 = flat.points[c] - flat.points[a];
-      const double sine = e1.cross(e2).norm(), cosine = e1.dot(e2);
-      double cotangent = sine > 0 ? cosine / sine : 0.;
-      if (!(std::abs(cotangent) <= maximal_cotangent)) {
-        ++connection.number_of_degenerate_corners;
-        cotangent = 0.;
-      }
-      for (auto [p, q] : {std::pair<Index, Index>{b, c}, std::pair<Index, Index>{c, b}}) {
+  // a corner faces an edge shared by two rows; its degeneracy is counted in the row of the edge's
+  // smaller end
+  std::vector<std::uint32_t> degenerate(flat.size(), 0);
+  parallel_for_each_index(flat.size(), 0, {}, [&](std::size_t row) {
+    const Index p = Index(row);
+    for (Index f = flat.face_offsets[p]; f < flat.face_offsets[p + 1]; ++f) {
+      const auto& t = flat.triangles[flat.vertex_faces[f]];
+      const int at = t[0] == p ? 0 : t[1] == p ? 1 : 2;
+      for (int side = 1; side <= 2; ++side) {
+        const int corner = (at + side) % 3;  // faces the edge from p to the triangle's remaining vertex
+        const Index a = t[corner], b = t[(corner + 1) % 3], c = t[(corner + 2) % 3];
+        const Index q = b == p ? c : b;
+        const Eigen::Vector3d e1 = flat.points[b] - flat.points[a], e2 = flat.points[c] - flat.points[a];
+        const double sine = e1.cross(e2).norm(), cosine = e1.dot(e2);
+        double cotangent = sine > 0 ? cosine / sine : 0.;
+        if (!(std::abs(cotangent) <= maximal_cotangent)) {
+          degenerate[row] += p < q;
+          cotangent = 0.;
+        }
         const std::size_t k = neighbor_position(flat, p, q);
         if (k != std::size_t(-1)) connection.weights[k] += cotangent / 2;
       }
     }
-  for (double& w : connection.weights) w = std::max(w, 0.);
-  for (Index p = 0; p < flat.size(); ++p)
     for (Index k = flat.neighbor_offsets[p]; k < flat.neighbor_offsets[p + 1]; ++k) {
+      connection.weights[k] = std::max(connection.weights[k], 0.);
       const Index j = flat.neighbors[k];
       connection.angles[k] = frame_angle(u[p], normals[p], transport(u[j], normals[j], normals[p]));
     }
+  });
+  for (std::uint32_t count : degenerate) connection.number_of_degenerate_corners += count;
   return connection;
 }
 

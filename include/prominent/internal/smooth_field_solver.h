@@ -14,6 +14,7 @@
 #include <prominent/internal/aggregation_multigrid.h>
 #include <prominent/internal/connection_laplacian.h>
 #include <prominent/internal/flat_mesh.h>
+#include <prominent/internal/parallel.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Named_function_parameters.h>
@@ -25,6 +26,7 @@
 #include <complex>
 #include <deque>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace prominent {
@@ -53,6 +55,12 @@ struct Smooth_field_result {
   std::size_t number_of_vanishing = 0;  ///< free vertices where |z| ~ 0: the given direction was kept
 };
 
+/// default relative residual at which the field's conjugate gradient stops. On the 100k-vertex relief of
+/// the speed benchmark the field then differs from a 1e-10 solve by 4e-5 degrees on average and 0.011
+/// at most (1e-7: 8e-7 and 2e-4), far under its 2-degree error against the truth, in 8 iterations
+/// instead of 11 (benchmark/RESULTS-field.md §8).
+constexpr double default_solver_tolerance = 1e-5;
+
 namespace internal {
 
 using Complex = std::complex<double>;
@@ -70,8 +78,8 @@ constexpr double vanishing_magnitude = 1e-9;
 struct Smooth_field_settings {
   Field_representation representation = Field_representation::line;
   Field_solver solver = Field_solver::conjugate_gradient;
-  double constraint_weight = 0;  ///< 0: hard (Dirichlet) constraints; > 0: soft, this lambda
-  double tolerance = 1e-7;       ///< relative residual of the iterative solver
+  double constraint_weight = 0;                 ///< 0: hard (Dirichlet) constraints; > 0: soft, this lambda
+  double tolerance = default_solver_tolerance;  ///< relative residual of the iterative solver
   int maximal_iterations = 5000;
 };
 
@@ -241,53 +249,57 @@ class Smooth_field_solver {
              const std::vector<Complex>& target, const std::vector<char>& is_constrained,
              const std::vector<double>& pull, std::vector<Complex>& z) {
     const bool soft = settings_.constraint_weight > 0;
-    // the rows in compressed form straight from the adjacency (no triplets to sort): the diagonal, then
-    // the unknown neighbours joined by a non-zero weight
-    const Eigen::Index size = Eigen::Index(unknowns.size());
-    std::vector<int> row_offsets(unknowns.size() + 1, 0);
-    for (std::size_t row = 0; row < unknowns.size(); ++row) {
-      const Index p = unknowns[row];
-      int count = 1;
-      for (Index k = flat_.neighbor_offsets[p]; k < flat_.neighbor_offsets[p + 1]; ++k)
-        count += connection_.weights[k] != 0 && unknown[flat_.neighbors[k]] >= 0;
-      row_offsets[row + 1] = row_offsets[row] + count;
-    }
-    std::vector<int> columns(std::size_t(row_offsets.back()));
-    std::vector<Complex> values(columns.size());
-    Complex_vector b = Complex_vector::Zero(size);
-    for (std::size_t row = 0; row < unknowns.size(); ++row) {
-      const Index p = unknowns[row];
-      const double d = degree(p);
-      double diagonal = d * (1 + pull[p]);
-      b[row] += d * pull[p] * target[p];
-      if (soft && is_constrained[p]) {
-        const double weight = settings_.constraint_weight * input_.betas[p] * d;
-        diagonal += weight;
-        b[row] += weight * target[p];
-      }
-      int entry = row_offsets[row];
-      columns[std::size_t(entry)] = int(row), values[std::size_t(entry)] = Complex(diagonal), ++entry;
-      for (Index k = flat_.neighbor_offsets[p]; k < flat_.neighbor_offsets[p + 1]; ++k) {
-        if (connection_.weights[k] == 0) continue;
-        const Index j = flat_.neighbors[k];
-        const Complex off = -connection_.weights[k] * transport_factor(k);
-        if (unknown[j] >= 0)
-          columns[std::size_t(entry)] = int(unknown[j]), values[std::size_t(entry)] = off, ++entry;
-        else
-          b[row] -= off * z[j];  // a known value: constrained, or isolated
-      }
-    }
     using Solver_traits_cg =
         CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Complex_matrix, Eigen::Lower | Eigen::Upper,
                                                            Aggregation_multigrid<Complex_matrix>>>;
     using Solver_traits_direct = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Complex_matrix>>;
-    typename Solver_traits_cg::Matrix matrix;
-    {
-      // the change of storage order is a counting-sort transpose: it also sorts each column's rows
-      const Eigen::Map<const Eigen::SparseMatrix<Complex, Eigen::RowMajor, int>> assembled(
-          size, size, Eigen::Index(values.size()), row_offsets.data(), columns.data(), values.data());
-      matrix.eigen_object() = Complex_matrix(assembled);
+    // Assembled in place in compressed columns, straight from the adjacency (no triplets, no copy): column
+    // p of the Hermitian matrix holds the conjugates of row p's entries, the diagonal and the unknown
+    // neighbours joined by a non-zero weight, sorted by row. Columns are independent, so in parallel.
+    const Eigen::Index size = Eigen::Index(unknowns.size());
+    typename Solver_traits_cg::Matrix matrix(static_cast<std::size_t>(size), static_cast<std::size_t>(size));
+    Complex_matrix& A = matrix.eigen_object();
+    A.resize(size, size);
+    int* outer = A.outerIndexPtr();
+    outer[0] = 0;
+    for (std::size_t column = 0; column < unknowns.size(); ++column) {
+      const Index p = unknowns[column];
+      int count = 1;
+      for (Index k = flat_.neighbor_offsets[p]; k < flat_.neighbor_offsets[p + 1]; ++k)
+        count += connection_.weights[k] != 0 && unknown[flat_.neighbors[k]] >= 0;
+      outer[column + 1] = outer[column] + count;
     }
+    A.resizeNonZeros(outer[size]);
+    int* inner = A.innerIndexPtr();
+    Complex* values = A.valuePtr();
+    Complex_vector b = Complex_vector::Zero(size);
+    parallel_for_each_index(unknowns.size(), 0, {}, [&](std::size_t column) {
+      const Index p = unknowns[column];
+      const double d = degree(p);
+      double diagonal = d * (1 + pull[p]);
+      Complex right_side = d * pull[p] * target[p];
+      if (soft && is_constrained[p]) {
+        const double weight = settings_.constraint_weight * input_.betas[p] * d;
+        diagonal += weight;
+        right_side += weight * target[p];
+      }
+      const int first = outer[column];
+      int entry = first;
+      inner[entry] = int(column), values[entry] = Complex(diagonal), ++entry;
+      for (Index k = flat_.neighbor_offsets[p]; k < flat_.neighbor_offsets[p + 1]; ++k) {
+        if (connection_.weights[k] == 0) continue;
+        const Index j = flat_.neighbors[k];
+        const Complex off = -connection_.weights[k] * transport_factor(k);  // entry (p, j)
+        if (unknown[j] >= 0)
+          inner[entry] = int(unknown[j]), values[entry] = std::conj(off), ++entry;
+        else
+          right_side -= off * z[j];  // a known value: constrained, or isolated
+      }
+      b[Eigen::Index(column)] = right_side;
+      for (int a = first + 1; a < entry; ++a)  // insertion sort: a handful of entries
+        for (int c = a; c > first && inner[c - 1] > inner[c]; --c)
+          std::swap(inner[c - 1], inner[c]), std::swap(values[c - 1], values[c]);
+    });
     Complex_vector x(b.size());
     const Complex_vector guess = warm_start(unknowns, unknown, is_constrained, z);
     Complex scale = 1;
