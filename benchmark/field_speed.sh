@@ -44,8 +44,8 @@ done
 
 # the CLI runs: median wall time and the largest peak RSS over the repetitions
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
-echo "| vertices | threads | whole \`prominent field\` run (s, median of $repetitions) | read / compute / write (s) | peak memory (MB) | plain CGAL jet fitting, 1 thread (s) | ratio |"
-echo "|---|---|---|---|---|---|---|"
+echo "| vertices | threads | whole \`prominent field\` run (s, median of $repetitions) | fastest / slowest run (s) | read / compute / write (s) | peak memory (MB) | plain CGAL jet fitting, 1 thread (s) | ratio |"
+echo "|---|---|---|---|---|---|---|---|"
 for vertices in 100000 1000000; do
   input="${meshes[$vertices]}"
   for threads in 1 2; do
@@ -60,13 +60,14 @@ for vertices in 100000 1000000; do
       stages="$(sed -n 's/^timings: //p' "$log")"
     done
     wall="$(printf '%s\n' "${walls[@]}" | median)"
+    range="$(printf '%s\n' "${walls[@]}" | sort -g | sed -n '1p;$p' | paste -sd/ | sed 's#/# / #')"
     read_s="$(sed -E 's/.*read ([0-9.e-]+) s.*/\1/' <<< "$stages")"
     write_s="$(sed -E 's/.*write ([0-9.e-]+) s.*/\1/' <<< "$stages")"
     compute_s="$(awk -v w="$wall" -v r="$read_s" -v o="$write_s" 'BEGIN {printf "%.2f", w - r - o}')"
     ratio="$(awk -v w="$wall" -v p="${plain[$vertices]}" 'BEGIN {printf "%.2f", w / p}')"
-    printf '| %s | %s | %.2f | %.2f / %s / %.2f | %d | %s | %s |\n' \
+    printf '| %s | %s | %.2f | %s | %.2f / %s / %.2f | %d | %s | %s |\n' \
       "$(awk -v v="$(grep -m1 -o '[0-9]* vertices' "$log" | cut -d' ' -f1)" 'BEGIN {print v}')" "$threads" \
-      "$wall" "$read_s" "$compute_s" "$write_s" "$((peak / 1024))" "${plain[$vertices]}" "$ratio"
+      "$wall" "$range" "$read_s" "$compute_s" "$write_s" "$((peak / 1024))" "${plain[$vertices]}" "$ratio"
   done
 done
 echo
