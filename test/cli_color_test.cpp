@@ -5,11 +5,13 @@
 
 #include <prominent/io/mesh_io.h>
 #include <prominent/render/render.h>
+#include <prominent/smooth_along_field.h>
 
 #include "support/test_meshes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -109,6 +111,50 @@ TEST(CliColor, WritesColorsTheScalarAndTheFieldColumns) {
   }
 }
 
+// --smooth-along writes, as the scalar column and the colours, the library's smooth_along_field of the
+// unsmoothed scalar with the field and normals the same run writes.
+TEST(CliColor, SmoothAlongAveragesTheScalarAlongTheField) {
+  const Step_directory d;
+  const std::string plain = d.file("plain.ply"), smoothed = d.file("smoothed.ply");
+  const std::string input = quote(d.file("step.ply"));
+  ASSERT_EQ(d.run("color " + input + " -o " + quote(plain)).exit_code, 0);
+  const Cli_run run =
+      d.run("color " + input + " -o " + quote(smoothed) + " --smooth-along 2 --smooth-across 0.5");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("smoothed along the field"), std::string::npos) << run.err;
+  prominent::io::Mesh mesh, same;
+  prominent::io::Vertex_table table, smoothed_table;
+  prominent::io::read_mesh(plain, mesh, &table);
+  prominent::io::read_mesh(smoothed, same, &smoothed_table);
+  ASSERT_EQ(same.number_of_vertices(), mesh.number_of_vertices());
+  const std::size_t n = mesh.number_of_vertices();
+  auto column = [](const prominent::io::Vertex_table& t, const std::string& name) {
+    const auto* c = t.find(name);
+    EXPECT_NE(c, nullptr) << name;
+    return c ? c->values : std::vector<float>();
+  };
+  const std::vector<float> scalar = column(table, "prominent_curvature");
+  std::vector<prominent::io::Kernel::Vector_3> directions, normals;
+  const auto sx = column(table, "prominent_x"), sy = column(table, "prominent_y"),
+             sz = column(table, "prominent_z");
+  const auto nx = column(table, "nx"), ny = column(table, "ny"), nz = column(table, "nz");
+  for (std::size_t v = 0; v < n; ++v) {
+    directions.emplace_back(sx[v], sy[v], sz[v]);
+    normals.emplace_back(nx[v], ny[v], nz[v]);
+  }
+  const std::vector<double> expected = prominent::smooth_along_field(
+      mesh, mesh.points(), std::vector<double>(scalar.begin(), scalar.end()), directions, normals, 2., 0.5);
+  const std::vector<float> written = column(smoothed_table, "prominent_curvature");
+  ASSERT_EQ(written.size(), n);
+  double largest = 0, changed = 0;
+  for (std::size_t v = 0; v < n; ++v) largest = std::max(largest, std::abs(double(scalar[v])));
+  for (std::size_t v = 0; v < n; ++v) {
+    EXPECT_NEAR(written[v], expected[v], 1e-4 * largest) << v;
+    changed = std::max(changed, std::abs(double(written[v]) - scalar[v]));
+  }
+  EXPECT_GT(changed, 1e-3 * largest);  // the option did something
+}
+
 TEST(CliColor, RenderAndCompareWritePngsOfTheRequestedSize) {
   const Step_directory d;
   const std::string colored = d.file("colored.ply");
@@ -182,6 +228,8 @@ TEST(CliColor, BadArgumentsExitTwoWithoutOutput) {
         "render " + input + " -o " + quote(png) + " --view sideways",
         "render " + input + " -o " + quote(d.file("bad.ply")), "color " + input + " -o " + input,
         "color " + input + " -o " + quote(d.file("bad.ply")) + " --method median",
+        "color " + input + " -o " + quote(d.file("bad.ply")) + " --smooth-along 0",
+        "color " + input + " -o " + quote(d.file("bad.ply")) + " --smooth-along 2l --smooth-across nan",
         "curves " + input + " -o " + quote(d.file("bad.txt")),
         "compare " + input + " -o " + quote(png) + " --colormap rainbow"}) {
     const Cli_run run = d.run(arguments);

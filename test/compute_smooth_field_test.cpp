@@ -187,7 +187,9 @@ TEST(SmoothField, SoftConstraintsStayCloseToTheirDirections) {
       c.directions[i] = Vector3d(1, 0.2, 0);  // a slight conflict
   const auto field = solve<Surface_mesh>(soup, c, nullptr, prominent::parameters::constraint_weight(10.));
   for (std::size_t i = 0; i < field.size(); ++i)
-    if (c.betas[i] > 0) EXPECT_LT(line_angle_degrees(field[i], c.directions[i]), 12.);
+    if (c.betas[i] > 0) {
+      EXPECT_LT(line_angle_degrees(field[i], c.directions[i]), 12.);
+    }
 }
 
 }  // namespace

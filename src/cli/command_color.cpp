@@ -5,7 +5,11 @@
 #include "field_chain.h"
 #include "figures.h"
 
+#include <prominent/smooth_along_field.h>
+
+#include <algorithm>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace prominent::cli {
@@ -16,6 +20,8 @@ struct Color_options {
   std::string input;
   std::string output;
   std::string method = "prominent";
+  std::string smooth_along;  ///< sigma along the feature lines; empty: no smoothing
+  std::string smooth_across = "0.5l";
   Coloring_options coloring;
   Field_chain_options chain;
   Common_options common;
@@ -27,18 +33,39 @@ int run_color(const Color_options& options) {
   const Messages messages(options.common.is_quiet);
   const Thread_limit thread_limit(options.common.threads);
   const surface_mesh::Field_settings settings = resolve_field_settings(options.chain, options.common.threads);
+  const std::optional<Length> along =
+      options.smooth_along.empty() ? std::nullopt : std::optional<Length>(parse_length(options.smooth_along));
+  const Length across = parse_length(options.smooth_across);
   Loaded_mesh loaded = load_mesh(options.input, messages);
 
   const auto start = std::chrono::steady_clock::now();
   const surface_mesh::Field_values values = run_field_chain(loaded.mesh, options.input, settings, messages);
   const Curvature_scalar kind = curvature_scalar_names().at(options.method);
-  const std::vector<double> scalars = curvature_scalars(values, kind);
+  std::vector<double> scalars = curvature_scalars(values, kind);
+  if (along) {
+    // the scalar averaged along the field's feature lines (benchmark/RESULTS-coloring.md: at noise 0.3 l,
+    // Spearman 0.90 against 0.81 for Eq. 9 as printed, with 2 l along and 0.5 l across)
+    const double l = values.result.median_edge_length;
+    std::vector<surface_mesh::Kernel::Vector_3> normals;
+    normals.reserve(scalars.size());
+    for (const auto& dq : values.differential_quantities) normals.push_back(dq.normal);
+    scalars = smooth_along_field(loaded.mesh, loaded.mesh.points(), scalars, values.prominent_directions,
+                                 normals, along->resolve(l), across.resolve(l), options.common.threads);
+    messages.print("smoothed along the field: sigma " + describe_length(*along, l) + " along, " +
+                   describe_length(across, l) + " across");
+  }
   const Color_mapping mapping =
       make_mapping(scalars, options.coloring, options.method + " curvature", messages);
 
   io::Vertex_table table = make_field_table(values);
   const std::string column = scalar_column_name(kind);
-  if (!table.find(column)) table.add(column, std::vector<float>(scalars.begin(), scalars.end()));
+  std::vector<float> column_values(scalars.begin(), scalars.end());
+  const auto existing = std::find_if(table.columns.begin(), table.columns.end(),
+                                     [&](const io::Vertex_table::Column& c) { return c.name == column; });
+  if (existing != table.columns.end())
+    existing->values = std::move(column_values);  // the coloured scalar, smoothed if asked
+  else
+    table.add(column, std::move(column_values));
   table.colors.resize(scalars.size());
   for (std::size_t v = 0; v < scalars.size(); ++v) table.colors[v] = mapping.color(scalars[v]);
   io::write_mesh(options.output, loaded.mesh, table, io::Write_options{options.input});
@@ -66,6 +93,16 @@ Command add_color_command(CLI::App& app) {
                    "prominent: kappa(s) along the prominent field (Eq. 9); mean: (k1 + k2) / 2; max: k1 of "
                    "largest magnitude; max-signed: max(k1, k2)")
       ->check(CLI::IsMember(curvature_scalar_names()))
+      ->capture_default_str();
+  command
+      ->add_option("--smooth-along", options->smooth_along,
+                   "average the scalar along the prominent field's feature lines, Gaussian of this sigma "
+                   "along them (e.g. 2l; default: off, Eq. 9 as printed)")
+      ->check(length_validator());
+  command
+      ->add_option("--smooth-across", options->smooth_across,
+                   "with --smooth-along: the Gaussian's sigma across the feature lines")
+      ->check(length_validator())
       ->capture_default_str();
   add_coloring_options(*command, options->coloring);
   add_field_chain_options(*command, options->chain);
