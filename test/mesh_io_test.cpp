@@ -444,3 +444,22 @@ TEST(MeshReport, CountsWhatIsWrongOnSoupAndMesh) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(VertexTable, SetReplacesAColumnOrAppendsIt) {
+  prominent::io::Vertex_table table;
+  table.add("k1", {1.f, 2.f});
+  table.add("k2", {3.f, 4.f});
+  table.set("k1", {5.f, 6.f});
+  ASSERT_EQ(table.columns.size(), 2u);
+  EXPECT_EQ(table.columns[0].name, "k1");
+  EXPECT_EQ(table.find("k1")->values, (std::vector<float>{5.f, 6.f}));
+  EXPECT_EQ(table.find("k2")->values, (std::vector<float>{3.f, 4.f}));
+  table.set("beta", {7.f, 8.f});
+  ASSERT_EQ(table.columns.size(), 3u);
+  EXPECT_EQ(table.columns[2].name, "beta");
+  EXPECT_EQ(table.find("beta")->values, (std::vector<float>{7.f, 8.f}));
+}
+
+}  // namespace

@@ -68,8 +68,8 @@ enum field_solver_t { field_solver };
 /// 0 (default): constrained vertices keep their direction exactly (Dirichlet); lambda > 0: soft
 /// constraints weighted lambda * beta relative to the smoothness term.
 enum constraint_weight_t { constraint_weight };
-/// relative residual at which the iterative field solver stops; default `default_solver_tolerance`, 1e-5. The iteration limit is
-/// CGAL's `number_of_iterations` (default 5000).
+/// relative residual at which the iterative field solver stops; default `default_solver_tolerance`, 1e-5. The
+/// iteration limit is CGAL's `number_of_iterations` (default 5000).
 enum solver_tolerance_t { solver_tolerance };
 // -- end of field block: the smooth field
 // -- field block: the whole chain (compute_prominent_field.h); every map given to the chain is an output

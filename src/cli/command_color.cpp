@@ -7,7 +7,6 @@
 
 #include <prominent/smooth_along_field.h>
 
-#include <algorithm>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -59,13 +58,7 @@ int run_color(const Color_options& options) {
 
   io::Vertex_table table = make_field_table(values);
   const std::string column = scalar_column_name(kind);
-  std::vector<float> column_values(scalars.begin(), scalars.end());
-  const auto existing = std::find_if(table.columns.begin(), table.columns.end(),
-                                     [&](const io::Vertex_table::Column& c) { return c.name == column; });
-  if (existing != table.columns.end())
-    existing->values = std::move(column_values);  // the coloured scalar, smoothed if asked
-  else
-    table.add(column, std::move(column_values));
+  table.set(column, std::vector<float>(scalars.begin(), scalars.end()));  // smoothed if asked
   table.colors.resize(scalars.size());
   for (std::size_t v = 0; v < scalars.size(); ++v) table.colors[v] = mapping.color(scalars[v]);
   io::write_mesh(options.output, loaded.mesh, table, io::Write_options{options.input});

@@ -10,6 +10,15 @@ Vertex_table::Column& Vertex_table::add(std::string name, std::vector<float> val
   return columns.back();
 }
 
+Vertex_table::Column& Vertex_table::set(std::string name, std::vector<float> values) {
+  for (Column& column : columns)
+    if (column.name == name) {
+      column.values = std::move(values);
+      return column;
+    }
+  return add(std::move(name), std::move(values));
+}
+
 const Vertex_table::Column* Vertex_table::find(const std::string& name) const {
   for (const Column& column : columns)
     if (column.name == name) return &column;

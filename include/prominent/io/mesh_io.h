@@ -39,19 +39,21 @@ struct Vertex_table {
 
   /// appends a column; returns it.
   Column& add(std::string name, std::vector<float> values);
+  /// replaces the values of the column called `name`, or appends it; returns it.
+  Column& set(std::string name, std::vector<float> values);
   /// returns the column called `name`, or nullptr.
   const Column* find(const std::string& name) const;
 };
 
 /// What reading a file did.
 struct Read_report {
-  std::string format;                  ///< "off", "ply-ascii", "ply-binary", "obj", "stl"
-  std::size_t input_points = 0;        ///< as stored in the file
-  std::size_t input_polygons = 0;      ///< as stored in the file (a triangle strip counts its triangles)
-  std::size_t triangulated_polygons = 0;   ///< polygons with more than 3 sides split into triangles
-  bool repaired = false;               ///< the soup was not a valid oriented manifold mesh as stored
-  bool vertex_order_preserved = true;  ///< vertices of the mesh are those of the file, same order
-  std::vector<std::string> repairs;    ///< one human-readable line per repair action and count
+  std::string format;                     ///< "off", "ply-ascii", "ply-binary", "obj", "stl"
+  std::size_t input_points = 0;           ///< as stored in the file
+  std::size_t input_polygons = 0;         ///< as stored in the file (a triangle strip counts its triangles)
+  std::size_t triangulated_polygons = 0;  ///< polygons with more than 3 sides split into triangles
+  bool repaired = false;                  ///< the soup was not a valid oriented manifold mesh as stored
+  bool vertex_order_preserved = true;     ///< vertices of the mesh are those of the file, same order
+  std::vector<std::string> repairs;       ///< one human-readable line per repair action and count
 };
 
 /// Options of `read_mesh`.
