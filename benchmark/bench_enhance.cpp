@@ -62,6 +62,7 @@ void fleishman_filter(benchmark::State& state) {
     state.ResumeTiming();
     auto result = prominent::prominent_bilateral_filter(
         mesh, prominent::parameters::filter_kind(prominent::Bilateral_filter_kind::fleishman)
+                  .inflation_factor(0.)  // the published filter, one pass per iteration
                   .do_safety_check(is_safe)
                   .number_of_threads(int(state.range(1)))
                   .number_of_iterations(prominent::internal::default_filter_iterations));

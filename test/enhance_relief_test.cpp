@@ -343,6 +343,36 @@ struct Polyhedron_direction_map {
 };
 
 // The same filter on a Polyhedron_3 gives the same positions as on a Surface_mesh.
+TEST(ProminentBilateralFilter, InflatingPassKeepsARoundedBumpFromSinking) {
+  // a smooth Gaussian bump (no noise): the filter's average of heights lowers its convex top at every
+  // iteration; the inflating pass (Taubin's lambda|mu, mu = 1) cancels that to first order
+  const double amplitude = 0.15, width = 0.2;
+  const auto bump = [&](double x, double y) {
+    return amplitude * std::exp(-(x * x + y * y) / (2 * width * width));
+  };
+  const Mesh input = height_field(bump, 40);
+  auto top_sinking = [&](double inflation) {
+    Mesh mesh = input;
+    prominent::prominent_bilateral_filter(mesh, np::filter_kind(prominent::Bilateral_filter_kind::fleishman)
+                                                    .filter_scale(prominent::edge_lengths(1.75))
+                                                    .number_of_iterations(4)
+                                                    .inflation_factor(inflation));
+    double sum = 0;
+    int count = 0;
+    for (Vertex v : mesh.vertices()) {
+      const Vector3d p = to_eigen(mesh.point(v));
+      if (p.head<2>().norm() > 0.5 * width) continue;
+      sum += bump(p.x(), p.y()) - p.z();
+      ++count;
+    }
+    return sum / count;
+  };
+  const double plain = top_sinking(0), inflated = top_sinking(1);
+  SCOPED_TRACE(testing::Message() << "top sinks by " << plain << " without, " << inflated << " with");
+  EXPECT_GT(plain, 0.05 * amplitude);
+  EXPECT_LT(std::abs(inflated), 0.25 * plain);
+}
+
 TEST(ProminentBilateralFilter, GivesTheSameResultOnPolyhedron) {
   std::mt19937 random(9);
   std::normal_distribution<double> noise(0, 0.01);

@@ -219,6 +219,7 @@ Score best_fleishman(const Case& c, int threads) {
     int done = 0;
     for (int iterations : fleishman_iterations) {
       prominent::prominent_bilateral_filter(mesh, np::filter_kind(Bilateral_filter_kind::fleishman)
+                                                      .inflation_factor(0.)  // the published filter
                                                       .filter_scale(absolute_length(scale * c.l))
                                                       .number_of_threads(threads)
                                                       .number_of_iterations(iterations - done));
@@ -233,6 +234,7 @@ Score best_fleishman(const Case& c, int threads) {
 struct Enhance_parameters {
   double filter_scale = prominent::internal::default_filter_scale_factor;
   int bilateral_iterations = prominent::internal::default_filter_iterations;
+  double inflation = prominent::internal::default_inflation_factor;
   int flow_iterations = prominent::internal::default_flow_iterations;
   double flow_step = prominent::internal::default_flow_step_factor;
   double flow_step_cap = prominent::internal::default_flow_step_cap_factor;
@@ -241,8 +243,8 @@ struct Enhance_parameters {
   std::string describe() const {
     char text[256];
     std::snprintf(text, sizeof text,
-                  "sigma_c %gl, %d bilateral it., flow %s it., tau %g l^2, cap %gl, radius %gl", filter_scale,
-                  bilateral_iterations,
+                  "sigma_c %gl, %d bilateral it., mu %g, flow %s it., tau %g l^2, cap %gl, radius %gl",
+                  filter_scale, bilateral_iterations, inflation,
                   flow_iterations < 0 ? "auto" : std::to_string(flow_iterations).c_str(), flow_step,
                   flow_step_cap, height_range_radius);
     return text;
@@ -257,6 +259,7 @@ Score run_enhancement(const Case& c, const Enhance_parameters& p, bool is_full, 
   const prominent::Enhancement_result result =
       prominent::enhance_relief(mesh, np::filter_scale(prominent::edge_lengths(p.filter_scale))
                                           .bilateral_iterations(p.bilateral_iterations)
+                                          .inflation_factor(p.inflation)
                                           .flow_iterations(is_full ? p.flow_iterations : 0)
                                           .flow_step(prominent::edge_lengths(p.flow_step))
                                           .flow_step_cap(prominent::edge_lengths(p.flow_step_cap))
@@ -346,9 +349,10 @@ void sweep(const std::vector<Case>& cases, int threads) {
     }
   };
   for (int pass = 0; pass < 2; ++pass) {
-    try_values(&Enhance_parameters::filter_scale, std::vector<double>{1.0, 1.25, 1.5, 2.0, 2.5});
-    try_values(&Enhance_parameters::bilateral_iterations, std::vector<int>{1, 2, 3, 5, 8});
-    try_values(&Enhance_parameters::flow_step, std::vector<double>{0.02, 0.05, 0.1, 0.2, 0.4});
+    try_values(&Enhance_parameters::filter_scale, std::vector<double>{1.25, 1.5, 1.75, 2.0, 2.5});
+    try_values(&Enhance_parameters::bilateral_iterations, std::vector<int>{2, 3, 4, 5, 8});
+    try_values(&Enhance_parameters::inflation, std::vector<double>{0, 0.5, 1});
+    try_values(&Enhance_parameters::flow_step, std::vector<double>{0.02, 0.05, 0.08, 0.1, 0.2});
     try_values(&Enhance_parameters::flow_step_cap, std::vector<double>{0.05, 0.1, 0.2});
     try_values(&Enhance_parameters::flow_iterations, std::vector<int>{3, 5, 10, 20, 40});
     try_values(&Enhance_parameters::height_range_radius, std::vector<double>{2, 3, 4});

@@ -47,6 +47,9 @@ class Relief_enhancement {
         choose_parameter(get_parameter(np, internal_np::filter_scale), default_filter_scale());
     const int bilateral_iterations =
         choose_parameter(get_parameter(np, internal_np::bilateral_iterations), default_filter_iterations);
+    const double inflation =
+        choose_parameter(get_parameter(np, internal_np::inflation_factor), default_inflation_factor);
+    CGAL_precondition(inflation >= 0);
     const int pre_smoothing = choose_parameter(get_parameter(np, internal_np::pre_smoothing_iterations),
                                                default_pre_smoothing_iterations);
     const int threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 0);
@@ -75,8 +78,8 @@ class Relief_enhancement {
     if constexpr (has_parameter<NamedParameters, internal_np::base_normal_map_t>())
       base_normals = read_vectors(flat, get_parameter(np, internal_np::base_normal_map));
     if (needs_directions && (directions.empty() || (flow.iterations != 0 && base_normals.empty()))) {
-      Enhancement_field field = compute_enhancement_field<GeomTraits>(tmesh_, flat, is_constrained, sigma_c,
-                                                                      pre_smoothing, threads, l, np);
+      Enhancement_field field = compute_enhancement_field<GeomTraits>(
+          tmesh_, flat, is_constrained, sigma_c, inflation, pre_smoothing, threads, l, np);
       result.is_field_computed = true;
       result.field = field.result;
       if (directions.empty()) directions = std::move(field.directions);
@@ -86,8 +89,9 @@ class Relief_enhancement {
 
     Relief_enhancer<decltype(flat)> enhancer(flat, is_constrained, threads, is_safe, l);
     start = Clock::now();
-    result.bilateral = enhancer.filter(bilateral_iterations, sigma_c,
-                                       kind == Bilateral_filter_kind::prominent ? &directions : nullptr);
+    result.bilateral =
+        enhancer.filter(bilateral_iterations, sigma_c,
+                        kind == Bilateral_filter_kind::prominent ? &directions : nullptr, inflation);
     result.bilateral_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     start = Clock::now();
     result.flow = enhancer.flow(flow.iterations, flow.tau, flow.cap, flow.radius, directions, base_normals,
@@ -108,19 +112,19 @@ class Relief_enhancement {
 }  // namespace internal
 
 /// enhances the relief of `tmesh` (paper §4, METHOD.md §6): computes the prominent field once on a copy
-/// pre-smoothed by Fleishman's filter, smooths the mesh with the prominent bilateral filter (step 1, see
-/// `prominent_bilateral_filter`), then steepens it with the inverse-curvature flow and its stopping rule
-/// (step 2, see `inverse_curvature_flow`; restricted to the vertices where a given `beta_map` is 1).
-/// Positions are written through the vertex point map; vertex order and connectivity never change. Moves that
-/// would flip a face or create a self-intersection (CGAL's exact predicates) are held back and counted.
-/// \tparam TriangleMesh a model of `FaceListGraph`; triangles only \param np accepts `vertex_point_map` (read
-/// and written), `geom_traits`, `filter_kind`, `filter_scale`,
-///        `bilateral_iterations` (0 skips step 1), `flow_iterations` (0 skips step 2;
+/// pre-smoothed by the filter without its field term, smooths the mesh with the prominent bilateral filter
+/// and its inflating passes (step 1, see `prominent_bilateral_filter`), then steepens it with the
+/// inverse-curvature flow and its stopping rule (step 2, see `inverse_curvature_flow`; restricted to the
+/// vertices where a given `beta_map` is 1). Positions are written through the vertex point map; vertex order
+/// and connectivity never change. Moves that would flip a face or create a self-intersection (CGAL's exact
+/// predicates) are held back and counted. \tparam TriangleMesh a model of `FaceListGraph`; triangles only
+/// \param np accepts `vertex_point_map` (read and written), `geom_traits`, `filter_kind`, `filter_scale`,
+///        `inflation_factor`, `bilateral_iterations` (0 skips step 1), `flow_iterations` (0 skips step 2;
 ///        `automatic_iterations` runs it until its stopping rule ends it), `pre_smoothing_iterations`,
 ///        `flow_step`, `flow_step_cap`, `height_range_radius`, `vertex_is_constrained_map`,
 ///        `prominent_direction_map`, `base_normal_map` and `beta_map` (inputs; else computed by the field
 ///        chain), `do_safety_check`, `number_of_threads`, and the parameters of `compute_prominent_field`
-/// \pre the resolved `filter_scale` is positive
+/// \pre the resolved `filter_scale` is positive and `inflation_factor` is not negative
 /// \return an `Enhancement_result`: what the field, the filter and the flow did
 template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Enhancement_result enhance_relief(TriangleMesh& tmesh,

@@ -24,6 +24,7 @@ struct Bilateral_filter_result {
   double largest_move = 0;              ///< largest distance of a vertex from its start, mesh units
   double median_edge_length = 0;        ///< l
   double filter_scale = 0;              ///< resolved sigma_c, mesh units
+  double inflation_factor = 0;          ///< mu of the inflating pass after each iteration (0: none)
   double mean_neighbors = 0;            ///< vertices within 2 sigma_c per vertex (last iteration)
 };
 

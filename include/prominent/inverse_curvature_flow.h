@@ -15,9 +15,10 @@ namespace internal {
 
 /// tau in units of l^2, the step cap and the radius of the height ranges in units of l, and the iteration
 /// limit, chosen with the synthetic sweep of benchmark/RESULTS-enhance.md (noise 0.3 l, plain and eroded
-/// reliefs): METHOD.md §6's tau = 0.05 l^2 over 10 iterations raised the mean normal error by 0.2 degrees,
-/// 0.1 l^2 by 1 degree; below 0.02 l^2 and 5 iterations the flow barely moves. The cap does not bind there.
-constexpr double default_flow_step_factor = 0.02;
+/// reliefs). With kappa(s) averaged along the features, tau = 0.08 l^2 over 5 iterations brings eroded
+/// reliefs 0.004-0.006 l closer to the sharp original than no flow; 0.2 l^2 sharpens already sharp steps
+/// past their true profile (+1.5 degrees of mean normal error on the plain reliefs).
+constexpr double default_flow_step_factor = 0.08;
 constexpr double default_flow_step_cap_factor = 0.1;
 constexpr double default_height_range_radius_factor = 3;
 /// (`automatic_iterations` runs it until the stopping rule ends it)
@@ -108,8 +109,8 @@ Curvature_flow_result inverse_curvature_flow(TriangleMesh& tmesh,
   if constexpr (has_base)
     base_normals = internal::read_vectors(flat, get_parameter(np, internal_np::base_normal_map));
   if constexpr (!has_directions) {
-    internal::Enhancement_field field =
-        internal::compute_enhancement_field<Geom_traits>(tmesh, flat, is_constrained, 1., 0, threads, l, np);
+    internal::Enhancement_field field = internal::compute_enhancement_field<Geom_traits>(
+        tmesh, flat, is_constrained, 1., 0., 0, threads, l, np);
     directions = std::move(field.directions);
     if constexpr (!has_base) base_normals = std::move(field.base_normals);
   } else if constexpr (!has_base) {

@@ -102,6 +102,11 @@ enum filter_kind_t { filter_kind };
 /// sigma_c of the bilateral filter (METHOD.md §6), a `Length`; neighbours within 2 sigma_c by
 /// connectivity; sigma_s = 0.5 sigma_c and sigma_p = 0.4 sigma_c [paper]. Default in enhance_relief.h.
 enum filter_scale_t { filter_scale };
+/// mu of the bilateral filter's inflating pass (a number >= 0; 0: the filter of the paper, one pass per
+/// iteration): each iteration is followed by a pass moving every vertex by -mu times the filter's
+/// displacement (Taubin's lambda|mu with lambda = 1), which undoes the shrinkage of convex and concave parts.
+/// Default in prominent_bilateral_filter.h.
+enum inflation_factor_t { inflation_factor };
 /// input: a readable vertex map of prominent directions (`Vector_3`, a line field), e.g. from
 /// `compute_prominent_field`; computed (on a pre-smoothed copy) when absent.
 enum prominent_direction_map_t { prominent_direction_map };
@@ -258,6 +263,10 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
     return add<internal_np::filter_scale_t>(k);
   }
   template <typename K>
+  auto inflation_factor(const K& k) const {
+    return add<internal_np::inflation_factor_t>(k);
+  }
+  template <typename K>
   auto prominent_direction_map(const K& k) const {
     return add<internal_np::prominent_direction_map_t>(k);
   }
@@ -344,6 +353,7 @@ inline constexpr internal::Parameter_name<internal_np::literal_edge_threshold_t>
 // -- enhancement block
 inline constexpr internal::Parameter_name<internal_np::filter_kind_t> filter_kind{};
 inline constexpr internal::Parameter_name<internal_np::filter_scale_t> filter_scale{};
+inline constexpr internal::Parameter_name<internal_np::inflation_factor_t> inflation_factor{};
 inline constexpr internal::Parameter_name<internal_np::prominent_direction_map_t> prominent_direction_map{};
 inline constexpr internal::Parameter_name<internal_np::flow_step_t> flow_step{};
 inline constexpr internal::Parameter_name<internal_np::flow_step_cap_t> flow_step_cap{};

@@ -21,11 +21,13 @@ namespace prominent {
 
 namespace internal {
 
-/// default sigma_c in units of l, and the default number of filter iterations: chosen with the synthetic
-/// sweep of benchmark/RESULTS-enhance.md (1.25 l and 3 iterations; 1 l and 2 l cost 0.6 and 1 degree of
-/// mean normal error, 2 and 5 iterations 0.4 and 0.3 degrees).
-constexpr double default_filter_scale_factor = 1.25;
-constexpr int default_filter_iterations = 3;
+/// default sigma_c in units of l, number of filter iterations and inflation factor mu: chosen with the
+/// synthetic sweep of benchmark/RESULTS-enhance.md ("Shrinkage compensation"): with mu = 1 each iteration
+/// removes noise without sinking plateaus, so a wider filter and more iterations pay: 1.75 l and 4
+/// iterations. Without the inflating pass (mu = 0, the paper's filter) the best were 1.25 l and 3.
+constexpr double default_filter_scale_factor = 1.75;
+constexpr int default_filter_iterations = 4;
+constexpr double default_inflation_factor = 1;
 /// the copy the field is computed on gets this many Fleishman iterations first (METHOD.md §6: "the field
 /// computed once on a slightly pre-smoothed copy").
 constexpr int default_pre_smoothing_iterations = 1;
@@ -87,14 +89,14 @@ struct Enhancement_field {
 template <typename GeomTraits, typename TriangleMesh, typename FlatMesh, typename NamedParameters>
 Enhancement_field compute_enhancement_field(const TriangleMesh& tmesh, const FlatMesh& flat,
                                             const std::vector<std::uint8_t>& is_constrained, double sigma_c,
-                                            int pre_smoothing_iterations, int threads, double l,
-                                            const NamedParameters& np) {
+                                            double inflation, int pre_smoothing_iterations, int threads,
+                                            double l, const NamedParameters& np) {
   using Point_3 = typename GeomTraits::Point_3;
   using Vector_3 = typename GeomTraits::Vector_3;
   FlatMesh copy = flat;
   if (pre_smoothing_iterations > 0) {
     Relief_enhancer<FlatMesh> smoother(copy, is_constrained, threads, false, l);
-    smoother.filter(pre_smoothing_iterations, sigma_c, nullptr);
+    smoother.filter(pre_smoothing_iterations, sigma_c, nullptr, inflation);
   }
   auto smoothed = get(CGAL::dynamic_vertex_property_t<Point_3>(), tmesh);
   for (std::size_t i = 0; i < copy.size(); ++i)
@@ -126,14 +128,19 @@ Enhancement_field compute_enhancement_field(const TriangleMesh& tmesh, const Fla
 /// (sigma_p = 0.4 sigma_c), so that noise is averaged along feature curves but not across them. With
 /// `filter_kind(Bilateral_filter_kind::fleishman)` it is the filter of Fleishman et al. (2003), the same
 /// code without the field term. Neighbours are the vertices reached within 2 sigma_c by connectivity.
+/// [ours] Each iteration is followed by an inflating pass of the same filter that moves every vertex by
+/// -mu times its displacement (`inflation_factor`, default 1; Taubin's lambda|mu scheme), so that smoothing
+/// does not sink plateaus and ridges; `inflation_factor(0)` is the paper's filter, and with
+/// `filter_kind(Bilateral_filter_kind::fleishman)` Fleishman's published filter.
 /// Positions are written through the vertex point map; connectivity never changes. A move that would flip a
 /// face or create a self-intersection (CGAL's exact predicates) is not made and the vertex is counted.
 /// \tparam TriangleMesh a model of `FaceListGraph`; triangles only
 /// \param np accepts `vertex_point_map` (read and written), `geom_traits`, `filter_kind`, `filter_scale`,
-///        `number_of_iterations` (default 3), `vertex_is_constrained_map`, `prominent_direction_map`
-///        (input; else the field of a copy pre-smoothed by `pre_smoothing_iterations` Fleishman iterations,
-///        with every parameter of `compute_prominent_field`), `do_safety_check`, `number_of_threads`
-/// \pre the resolved `filter_scale` is positive
+///        `number_of_iterations` (default 4), `inflation_factor`, `vertex_is_constrained_map`,
+///        `prominent_direction_map` (input; else the field of a copy pre-smoothed by
+///        `pre_smoothing_iterations` iterations of the filter without its field term, with every parameter
+///        of `compute_prominent_field`), `do_safety_check`, `number_of_threads`
+/// \pre the resolved `filter_scale` is positive and `inflation_factor` is not negative
 /// \return a `Bilateral_filter_result`
 template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Bilateral_filter_result prominent_bilateral_filter(
@@ -149,6 +156,9 @@ Bilateral_filter_result prominent_bilateral_filter(
       choose_parameter(get_parameter(np, internal_np::filter_scale), internal::default_filter_scale());
   const int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
                                           internal::default_filter_iterations);
+  const double inflation =
+      choose_parameter(get_parameter(np, internal_np::inflation_factor), internal::default_inflation_factor);
+  CGAL_precondition(inflation >= 0);
   const int pre_smoothing = choose_parameter(get_parameter(np, internal_np::pre_smoothing_iterations),
                                              internal::default_pre_smoothing_iterations);
   const int threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 0);
@@ -167,12 +177,12 @@ Bilateral_filter_result prominent_bilateral_filter(
       directions = internal::read_vectors(flat, get_parameter(np, internal_np::prominent_direction_map));
     else
       directions = internal::compute_enhancement_field<Geom_traits>(tmesh, flat, is_constrained, sigma_c,
-                                                                    pre_smoothing, threads, l, np)
+                                                                    inflation, pre_smoothing, threads, l, np)
                        .directions;
   }
   internal::Relief_enhancer<decltype(flat)> enhancer(flat, is_constrained, threads, is_safe, l);
-  const Bilateral_filter_result result =
-      enhancer.filter(iterations, sigma_c, kind == Bilateral_filter_kind::prominent ? &directions : nullptr);
+  const Bilateral_filter_result result = enhancer.filter(
+      iterations, sigma_c, kind == Bilateral_filter_kind::prominent ? &directions : nullptr, inflation);
   internal::write_points(flat, original, vpm);
   return result;
 }

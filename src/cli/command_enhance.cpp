@@ -75,11 +75,15 @@ void print_parameters(const Messages& messages, const surface_mesh::Enhance_sett
   line.precision(6);
   line << "median edge length l = " << l;
   messages.print(line.str());
-  if (settings.bilateral_iterations > 0)
-    messages.print("step 1: " + name_of(filter_names, settings.filter) +
-                   " bilateral filter, sigma_c = " + describe_length(settings.filter_scale, l) + ", " +
-                   std::to_string(settings.bilateral_iterations) + " iterations");
-  else
+  if (settings.bilateral_iterations > 0) {
+    line.str("");
+    line << "step 1: " << name_of(filter_names, settings.filter)
+         << " bilateral filter, sigma_c = " << describe_length(settings.filter_scale, l) << ", "
+         << settings.bilateral_iterations << " iterations";
+    if (settings.inflation_factor > 0)
+      line << ", each followed by an inflating pass (mu = " << settings.inflation_factor << ")";
+    messages.print(line.str());
+  } else
     messages.print("step 1: bilateral filter skipped");
   if (settings.flow_iterations != 0) {
     line.str("");
@@ -165,7 +169,8 @@ int run_enhance(const Enhance_options& options) {
   print_parameters(messages, settings, result.median_edge_length);
   if (result.is_field_computed) {
     messages.print("field (computed once on a copy pre-smoothed by " +
-                   std::to_string(settings.pre_smoothing_iterations) + " Fleishman iterations):");
+                   std::to_string(settings.pre_smoothing_iterations) +
+                   " iterations of the filter without its field term):");
     print_field_parameters(messages, settings.field, result.field);
     print_field_summary(messages, result.field);
     if (!result.field.is_solved) {
@@ -223,6 +228,12 @@ Command add_enhance_command(CLI::App& app) {
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   command
+      ->add_option("--inflation", settings.inflation_factor,
+                   "mu of the inflating pass after each filter iteration (Taubin's lambda|mu; 0: the paper's "
+                   "filter, which sinks plateaus and ridges a little at every iteration)")
+      ->check(CLI::Range(0.0, 2.0))
+      ->capture_default_str();
+  command
       ->add_option(
           "--flow-iterations", options->flow_iterations,
           "iteration limit of the flow, or auto: until every vertex is frozen or the steps are negligible")
@@ -236,7 +247,7 @@ Command add_enhance_command(CLI::App& app) {
       ->default_str(name_of(filter_names, settings.filter));
   command
       ->add_option("--pre-smoothing", settings.pre_smoothing_iterations,
-                   "Fleishman iterations on the copy the field is computed on")
+                   "iterations of the filter without its field term on the copy the field is computed on")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
   command

@@ -39,6 +39,7 @@ Enhancement_result enhance(Mesh& mesh, const Enhance_settings& settings) {
                       .field_solver(field.solver)
                       .filter_kind(settings.filter)
                       .filter_scale(settings.filter_scale)
+                      .inflation_factor(settings.inflation_factor)
                       .bilateral_iterations(settings.bilateral_iterations)
                       .flow_iterations(settings.flow_iterations)
                       .pre_smoothing_iterations(settings.pre_smoothing_iterations)

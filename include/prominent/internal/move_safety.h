@@ -9,6 +9,13 @@
 // has none, so this terminates. The decisions do not depend on the order of the work, hence not on the
 // number of threads. Connectivity is never touched.
 //
+// [ours] Two more rules guard against folds on noisy scans, where a face's own normal can be tens of
+// degrees off the surface: each face's mollified input normal (the mean of the input normals of the faces
+// around its vertices) stands for the surface, and a move may neither turn a face that faced along it
+// over, nor tilt a face beyond 60 degrees from it (unless the face was tilted farther before the move or
+// in the input). Without the second rule a few faces on the slopes of strongly smoothed eroded steps end
+// standing on the surface (83-96 degrees from it; test `FlipsNoFaceAndCreatesNoSelfIntersection`).
+//
 // Self-intersections are searched between a face and the faces of its 2-ring that share at most a vertex:
 // the moves of one step are a fraction of an edge length, so a new contact can only arise between faces
 // that are that close. Pairs that already intersected before the moves are not new and are ignored.
@@ -30,6 +37,10 @@
 
 namespace prominent::internal {
 
+/// a move may not tilt a face farther than acos(this) (60 degrees) from the mollified input normal of its
+/// neighbourhood, unless it was already farther before the move or in the input (see `Move_safety`).
+constexpr double minimal_surface_cosine = 0.5;
+
 /// Applies batches of vertex moves to a flat mesh without flipping faces or creating self-intersections.
 template <typename FlatMesh>
 class Move_safety {
@@ -42,12 +53,26 @@ class Move_safety {
   /// prepares the candidate face pairs of `flat` (its connectivity; positions are passed to `apply`).
   Move_safety(const FlatMesh& flat, int threads) : flat_(flat), threads_(threads) {
     build_pairs();
-    reference_normals_.resize(flat.triangles.size());
-    reference_orientations_.resize(flat.triangles.size());
-    for (Index f = 0; f < flat.triangles.size(); ++f) {
+    const std::size_t m = flat.triangles.size();
+    reference_normals_.resize(m);
+    reference_orientations_.resize(m);
+    for (Index f = 0; f < m; ++f) {
       reference_normals_[f] = unit_normal(flat.points, f);
       reference_orientations_[f] = orientation_against(flat.points, f, reference_normals_[f]);
     }
+    // the mollified reference: the mean of the input unit normals of the faces around the face's vertices
+    surface_normals_.resize(m);
+    surface_orientations_.resize(m);
+    parallel_for_each_index(m, threads, {}, [&](std::size_t f) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (Index i : flat.triangles[f])
+        for (Index k = flat.face_offsets[i]; k < flat.face_offsets[i + 1]; ++k)
+          sum += reference_normals_[flat.vertex_faces[k]];
+      const double length = sum.norm();
+      surface_normals_[f] =
+          length > 0 && std::isfinite(length) ? Eigen::Vector3d(sum / length) : Eigen::Vector3d::Zero();
+      surface_orientations_[f] = orientation_against(flat.points, Index(f), surface_normals_[f]);
+    });
   }
 
   /// applies the moves `proposed` (new positions, equal to `points` where a vertex does not move) to
@@ -128,12 +153,24 @@ class Move_safety {
   // a face flips when its new orientation, against its normal before the move, differs from the old one,
   // or, against its normal in the input of the run, from the input's (so that small rotations cannot add
   // up to a turn-over); a new degenerate face counts as flipped. A face degenerate before has no normal.
+  // [ours] On a noisy scan a face's own normal can be tens of degrees off the surface, so a face that faced
+  // the way of the surface around it in the input (its orientation against the mollified input normal of
+  // its neighbourhood) must keep facing that way; a face the noise had folded may unfold.
   bool is_flipped(const std::vector<Eigen::Vector3d>& old_points, const std::vector<Eigen::Vector3d>& points,
                   Index f) const {
     const Eigen::Vector3d unit = unit_normal(old_points, f);
     const CGAL::Orientation before = orientation_against(old_points, f, unit);
     if (before != CGAL::COPLANAR && orientation_against(points, f, unit) != before) return true;
-    const CGAL::Orientation reference = reference_orientations_[f];
+    const CGAL::Orientation reference = reference_orientations_[f];  // the sign of "facing along"
+    if (reference != CGAL::COPLANAR && surface_orientations_[f] == reference &&
+        orientation_against(points, f, surface_normals_[f]) != reference)
+      return true;
+    if (reference != CGAL::COPLANAR && !surface_normals_[f].isZero()) {  // standing up (see the header)
+      const double cosine = unit_normal(points, f).dot(surface_normals_[f]);
+      if (cosine < minimal_surface_cosine && cosine < unit_normal(old_points, f).dot(surface_normals_[f]) &&
+          cosine < reference_normals_[f].dot(surface_normals_[f]))
+        return true;
+    }
     return reference != CGAL::COPLANAR && orientation_against(points, f, reference_normals_[f]) != reference;
   }
 
@@ -224,6 +261,8 @@ class Move_safety {
   std::vector<Index> pair_offsets_, pairs_;
   std::vector<Eigen::Vector3d> reference_normals_;  ///< unit face normals of the input of the run
   std::vector<CGAL::Orientation> reference_orientations_;
+  std::vector<Eigen::Vector3d> surface_normals_;  // per face: the mollified input normal
+  std::vector<CGAL::Orientation> surface_orientations_;
 };
 
 }  // namespace prominent::internal

@@ -9,6 +9,12 @@
 //   d_j = |p_j - p|, h_j = <n_p, p_j - p> (signed: the paper's |.| would inflate the surface at every
 //   step), r_j = <s_p, p_j - p>, over the vertices j != p reached from p through vertices within 2 sc.
 //   Without the r_j factor it is the filter of Fleishman et al. (2003), the baseline.
+//   [ours] Shrinkage compensation: any positive-weight average of heights lowers convex parts and raises
+//   concave ones (a rounded plateau sinks by ~0.1 l per iteration on our reliefs). With an inflation factor
+//   mu > 0, each iteration is followed by a second pass of the same filter whose move is -mu delta_p n_p:
+//   Taubin's lambda|mu scheme (SIGGRAPH 1995) with lambda = 1. For a component the filter damps by a factor
+//   1 - k, the pair damps it by (1 - k)(1 + mu k): noise (k near 1) is still removed, while smooth shapes
+//   (k small) shrink by (1 - mu) k instead of k -- not at all to first order when mu = 1.
 // Step 2, the inverse-curvature flow: the surface moves along its normal n_p with speed tau kappa(s_p),
 //   where kappa(s_p) is the normal curvature in the prominent direction (convex rises, concave sinks: the
 //   slope between them steepens). [ours] A flow is defined by its normal speed; its tangential part only
@@ -22,9 +28,14 @@
 // through `Move_safety`, so the result does not depend on the number of threads. Normals (area-weighted)
 // and kappa(s) are recomputed at every iteration; s and nbar stay fixed. kappa(s) [ours]: the coefficient
 // of a quadric height fit h = g1 x + g2 y + (A x^2 + 2 B xy + C y^2) / 2 over the 2-ring in the frame
-// (s, n x s, n) of the current normal: kappa(s) = -A, a few flops per neighbour instead of a jet fit.
+// (s, n x s, n) of the current normal: kappa(s) = -A, a few flops per neighbour instead of a jet fit; it is
+// then averaged along the feature lines (`average_along_directions`, sigma_along 1.5 l, sigma_across 1 l).
+// The flow is an anti-diffusion across the features: on the 2-ring estimate alone it amplifies the
+// residual noise as fast as it steepens the relief; the cross-section of a relief changes little along a
+// feature, so the average keeps the steepening and removes most of the noise.
 
 #include <prominent/enhancement_results.h>
+#include <prominent/internal/along_field_average.h>
 #include <prominent/internal/flat_mesh.h>
 #include <prominent/internal/move_safety.h>
 #include <prominent/internal/parallel.h>
@@ -48,6 +59,11 @@ constexpr double direction_scale_ratio = 0.4;
 constexpr double filter_support_in_sigmas = 2;
 /// rings of the quadric fit of kappa(s) in the flow.
 constexpr int curvature_fit_rings = 2;
+/// the flow's kappa(s) is averaged along the feature lines (sigma_along, sigma_across in l; neighbours within
+/// `reach` sigma_along) before it moves the vertices: the sweep of benchmark/RESULTS-enhance.md.
+constexpr double flow_curvature_smoothing_along = 1.5;
+constexpr double flow_curvature_smoothing_across = 1;
+constexpr double flow_curvature_smoothing_reach = 2;
 /// the quadric fit is ill-conditioned below this reciprocal condition number (coordinates in units of l).
 constexpr double curvature_fit_minimal_rcond = 1e-10;
 /// the flow stops when no vertex moved more than this many l in an iteration.
@@ -115,45 +131,22 @@ class Relief_enhancer {
   }
 
   /// runs `iterations` iterations of the bilateral filter of scale `sigma_c` (mesh units), with the
-  /// field term when `directions` (a line field per vertex) is given, Fleishman's filter otherwise.
+  /// field term when `directions` (a line field per vertex) is given, Fleishman's filter otherwise. With
+  /// `inflation` mu > 0 each iteration is followed by an inflating pass [ours, after Taubin 1995]: the same
+  /// filter on the smoothed mesh, each vertex moved by -mu times its displacement (see `filter_pass`).
   Bilateral_filter_result filter(int iterations, double sigma_c,
-                                 const std::vector<Eigen::Vector3d>* directions) {
+                                 const std::vector<Eigen::Vector3d>* directions, double inflation = 0) {
     Bilateral_filter_result result;
     result.number_of_vertices = flat_.size();
     result.median_edge_length = l_;
     result.filter_scale = sigma_c;
+    result.inflation_factor = inflation;
     const std::vector<Eigen::Vector3d> start = flat_.points;
     std::vector<std::uint8_t> is_held(flat_.size(), 0);
-    const double radius = filter_support_in_sigmas * sigma_c;
-    const double spatial = 1 / (2 * sigma_c * sigma_c);
-    const double sigma_s = range_scale_ratio * sigma_c, sigma_p = direction_scale_ratio * sigma_c;
-    const double range = 1 / (2 * sigma_s * sigma_s), across = 1 / (2 * sigma_p * sigma_p);
-    std::vector<Eigen::Vector3d> normals, scratch, proposed(flat_.size());
     std::vector<std::size_t> neighbor_counts(flat_.size(), 0);
     for (int iteration = 0; iteration < iterations; ++iteration) {
-      compute_smoothed_normals(flat_, threads_, normals, scratch);
-      parallel_for_each_index(flat_.size(), threads_, {}, [&](std::size_t i) {
-        const Eigen::Vector3d& p = flat_.points[i];
-        const Eigen::Vector3d& n = normals[i];
-        proposed[i] = p;
-        if (is_constrained_[i] || n.isZero()) return;
-        const Eigen::Vector3d s =
-            directions ? tangent_direction((*directions)[i], n) : Eigen::Vector3d(Eigen::Vector3d::Zero());
-        std::vector<Index>& neighbors = neighbors_.local();
-        gatherers_.local().gather_ball(flat_, Index(i), radius, neighbors);
-        neighbor_counts[i] = neighbors.size() - 1;
-        double weights = 0, weighted_heights = 0;
-        for (std::size_t k = 1; k < neighbors.size(); ++k) {
-          const Eigen::Vector3d d = flat_.points[neighbors[k]] - p;
-          const double h = n.dot(d), r = s.dot(d);
-          const double w = std::exp(-(d.squaredNorm() * spatial + h * h * range + r * r * across));
-          weights += w;
-          weighted_heights += w * h;
-        }
-        if (weights > 0 && std::isfinite(weighted_heights))
-          proposed[i] = p + (weighted_heights / weights) * n;
-      });
-      apply(proposed, is_held);
+      filter_pass(sigma_c, directions, 1, neighbor_counts, is_held);
+      if (inflation > 0) filter_pass(sigma_c, directions, -inflation, neighbor_counts, is_held);
       result.iterations = iteration + 1;
     }
     std::size_t total_neighbors = 0;
@@ -190,9 +183,18 @@ class Relief_enhancer {
     std::vector<double> lowest(n, 0), highest(n, 0);
     record_height_ranges(radius, base_normals, lowest, highest);
     std::vector<std::uint8_t> is_frozen(n, 0), is_clamped(n, 0), is_held(n, 0), is_held_now(n, 0);
-    std::vector<Eigen::Vector3d> normals, scratch, proposed(n);
+    std::vector<Eigen::Vector3d> normals, scratch, proposed(n), across(n);
+    std::vector<double> curvatures(n, 0), smoothed_curvatures(n, 0);
     while (result.iterations < limit) {
       compute_smoothed_normals(flat_, threads_, normals, scratch);
+      parallel_for_each_index(n, threads_, {}, [&](std::size_t i) {
+        across[i] = normals[i].isZero() ? Eigen::Vector3d(Eigen::Vector3d::Zero())
+                                        : tangent_direction(directions[i], normals[i]);
+        curvatures[i] = across[i].isZero() ? 0. : prominent_curvature(Index(i), normals[i], across[i]);
+      });
+      average_along_directions(flat_, curvatures, across, normals, flow_curvature_smoothing_along * l_,
+                               flow_curvature_smoothing_across * l_, flow_curvature_smoothing_reach, threads_,
+                               smoothed_curvatures);
       parallel_for_each_index(n, threads_, {}, [&](std::size_t i) {
         proposed[i] = flat_.points[i];
         is_clamped[i] = 0;
@@ -205,8 +207,7 @@ class Relief_enhancer {
           return;
         }
         // the normal speed tau kappa(s), realised by a move along the base normal (see the header comment)
-        const double rise =
-            std::clamp(tau * prominent_curvature(Index(i), normal, directions[i]) / cosine, -cap, cap);
+        const double rise = std::clamp(tau * smoothed_curvatures[i] / cosine, -cap, cap);
         const double height = base.dot(flat_.points[i] - start[i]);
         double new_height = height + rise;
         if (new_height > highest[i] || new_height < lowest[i]) {
@@ -296,10 +297,42 @@ class Relief_enhancer {
     });
   }
 
-  // kappa(s) of vertex i by the quadric fit over its 2-ring (see the header comment); 0 if it fails
-  double prominent_curvature(Index i, const Eigen::Vector3d& normal, const Eigen::Vector3d& direction) {
-    const Eigen::Vector3d s = tangent_direction(direction, normal);
-    if (s.isZero()) return 0;
+  // one pass of the bilateral filter: every vertex moves by `factor` times its displacement delta_p n_p
+  void filter_pass(double sigma_c, const std::vector<Eigen::Vector3d>* directions, double factor,
+                   std::vector<std::size_t>& neighbor_counts, std::vector<std::uint8_t>& is_held) {
+    const double radius = filter_support_in_sigmas * sigma_c;
+    const double spatial = 1 / (2 * sigma_c * sigma_c);
+    const double sigma_s = range_scale_ratio * sigma_c, sigma_p = direction_scale_ratio * sigma_c;
+    const double range = 1 / (2 * sigma_s * sigma_s), across = 1 / (2 * sigma_p * sigma_p);
+    compute_smoothed_normals(flat_, threads_, normals_, scratch_);
+    proposed_.resize(flat_.size());
+    parallel_for_each_index(flat_.size(), threads_, {}, [&](std::size_t i) {
+      const Eigen::Vector3d& p = flat_.points[i];
+      const Eigen::Vector3d& n = normals_[i];
+      proposed_[i] = p;
+      if (is_constrained_[i] || n.isZero()) return;
+      const Eigen::Vector3d s =
+          directions ? tangent_direction((*directions)[i], n) : Eigen::Vector3d(Eigen::Vector3d::Zero());
+      std::vector<Index>& neighbors = neighbors_.local();
+      gatherers_.local().gather_ball(flat_, Index(i), radius, neighbors);
+      neighbor_counts[i] = neighbors.size() - 1;
+      double weights = 0, weighted_heights = 0;
+      for (std::size_t k = 1; k < neighbors.size(); ++k) {
+        const Eigen::Vector3d d = flat_.points[neighbors[k]] - p;
+        const double h = n.dot(d), r = s.dot(d);
+        const double w = std::exp(-(d.squaredNorm() * spatial + h * h * range + r * r * across));
+        weights += w;
+        weighted_heights += w * h;
+      }
+      if (weights > 0 && std::isfinite(weighted_heights))
+        proposed_[i] = p + (factor * weighted_heights / weights) * n;
+    });
+    apply(proposed_, is_held);
+  }
+
+  // kappa(s) of vertex i by the quadric fit over its 2-ring in the frame (s, n x s, n) of the unit tangent
+  // direction s (see the header comment); 0 if the fit fails
+  double prominent_curvature(Index i, const Eigen::Vector3d& normal, const Eigen::Vector3d& s) {
     const Eigen::Vector3d t = normal.cross(s);
     std::vector<Index>& ring = neighbors_.local();
     gatherers_.local().gather_rings(flat_, i, curvature_fit_rings, ring);
@@ -330,6 +363,7 @@ class Relief_enhancer {
   Thread_local<Neighborhood_gatherer> gatherers_;
   Thread_local<std::vector<Index>> neighbors_;
   std::optional<Move_safety<FlatMesh>> safety_;
+  std::vector<Eigen::Vector3d> normals_, scratch_, proposed_;  // the filter's work arrays
   std::vector<std::uint8_t> ever_held_;
 };
 

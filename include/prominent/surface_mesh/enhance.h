@@ -21,6 +21,7 @@ struct Enhance_settings {
   Bilateral_filter_kind filter = Bilateral_filter_kind::prominent;
   Length filter_scale = internal::default_filter_scale();          ///< sigma_c
   int bilateral_iterations = internal::default_filter_iterations;  ///< 0 skips the filter
+  double inflation_factor = internal::default_inflation_factor;    ///< mu of the inflating passes
   int flow_iterations = internal::default_flow_iterations;         ///< 0 skips the flow; -1 automatic
   int pre_smoothing_iterations = internal::default_pre_smoothing_iterations;
   Length flow_step = internal::default_flow_step();  ///< tau / l
