@@ -373,6 +373,30 @@ TEST(ProminentBilateralFilter, InflatingPassKeepsARoundedBumpFromSinking) {
   EXPECT_LT(std::abs(inflated), 0.25 * plain);
 }
 
+TEST(ProminentBilateralFilter, InflatingPassDoesNotRaiseAKnifeEdge) {
+  // a noise-free ridge of slope 2 (a crest of 127 degrees) with the field along it: the inflating pass,
+  // uncapped, lifts the crest 0.39 l above its true height (the pair amplifies the kink); each inflating
+  // move is cut to the length of the smoothing move before it, so the crest stays where it was
+  const double h = 2.0 / 40, slope = 2;
+  const auto tent = [&](double x, double) { return slope * std::max(0.0, 3 * h - std::abs(x)); };
+  Mesh mesh = height_field(tent, 40);
+  const Mesh input = mesh;
+  const prominent::Bilateral_filter_result result = prominent::prominent_bilateral_filter(
+      mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(0, 1, 0)}));
+  const double l = result.median_edge_length;
+  double rise = 0;
+  int count = 0;
+  for (Vertex v : mesh.vertices()) {
+    const Vector3d p = to_eigen(input.point(v));
+    if (std::abs(p.x()) > 0.5 * l || std::abs(p.y()) > 0.8) continue;
+    rise += to_eigen(mesh.point(v)).z() - p.z();
+    ++count;
+  }
+  ASSERT_GT(count, 10);
+  EXPECT_LT(rise / count, 0.1 * l);
+  EXPECT_GT(rise / count, -0.1 * l);
+}
+
 TEST(ProminentBilateralFilter, GivesTheSameResultOnPolyhedron) {
   std::mt19937 random(9);
   std::normal_distribution<double> noise(0, 0.01);

@@ -104,7 +104,8 @@ enum filter_kind_t { filter_kind };
 enum filter_scale_t { filter_scale };
 /// mu of the bilateral filter's inflating pass (a number >= 0; 0: the filter of the paper, one pass per
 /// iteration): each iteration is followed by a pass moving every vertex by -mu times the filter's
-/// displacement (Taubin's lambda|mu with lambda = 1), which undoes the shrinkage of convex and concave parts.
+/// displacement (Taubin's lambda|mu with lambda = 1), never farther than its smoothing move, which undoes the
+/// shrinkage of convex and concave parts.
 /// Default in prominent_bilateral_filter.h.
 enum inflation_factor_t { inflation_factor };
 /// input: a readable vertex map of prominent directions (`Vector_3`, a line field), e.g. from

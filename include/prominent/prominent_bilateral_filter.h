@@ -129,7 +129,8 @@ Enhancement_field compute_enhancement_field(const TriangleMesh& tmesh, const Fla
 /// `filter_kind(Bilateral_filter_kind::fleishman)` it is the filter of Fleishman et al. (2003), the same
 /// code without the field term. Neighbours are the vertices reached within 2 sigma_c by connectivity.
 /// [ours] Each iteration is followed by an inflating pass of the same filter that moves every vertex by
-/// -mu times its displacement (`inflation_factor`, default 1; Taubin's lambda|mu scheme), so that smoothing
+/// -mu times its displacement, never farther than its smoothing move (`inflation_factor`, default 1;
+/// Taubin's lambda|mu scheme), so that smoothing
 /// does not sink plateaus and ridges; `inflation_factor(0)` is the paper's filter, and with
 /// `filter_kind(Bilateral_filter_kind::fleishman)` Fleishman's published filter.
 /// Positions are written through the vertex point map; connectivity never changes. A move that would flip a

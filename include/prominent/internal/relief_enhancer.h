@@ -14,7 +14,8 @@
 //   mu > 0, each iteration is followed by a second pass of the same filter whose move is -mu delta_p n_p:
 //   Taubin's lambda|mu scheme (SIGGRAPH 1995) with lambda = 1. For a component the filter damps by a factor
 //   1 - k, the pair damps it by (1 - k)(1 + mu k): noise (k near 1) is still removed, while smooth shapes
-//   (k small) shrink by (1 - mu) k instead of k -- not at all to first order when mu = 1.
+//   (k small) shrink by (1 - mu) k instead of k -- not at all to first order when mu = 1. Each vertex's
+//   inflating move is cut to the length of its smoothing move, which keeps the modes with k > 1 from growing.
 // Step 2, the inverse-curvature flow: the surface moves along its normal n_p with speed tau kappa(s_p),
 //   where kappa(s_p) is the normal curvature in the prominent direction (convex rises, concave sinks: the
 //   slope between them steepens). [ours] A flow is defined by its normal speed; its tangential part only
@@ -145,8 +146,13 @@ class Relief_enhancer {
     std::vector<std::uint8_t> is_held(flat_.size(), 0);
     std::vector<std::size_t> neighbor_counts(flat_.size(), 0);
     for (int iteration = 0; iteration < iterations; ++iteration) {
-      filter_pass(sigma_c, directions, 1, neighbor_counts, is_held);
-      if (inflation > 0) filter_pass(sigma_c, directions, -inflation, neighbor_counts, is_held);
+      if (inflation > 0) smoothing_moves_ = flat_.points;
+      filter_pass(sigma_c, directions, 1, neighbor_counts, is_held, nullptr);
+      if (inflation > 0) {
+        for (std::size_t i = 0; i < flat_.size(); ++i)
+          smoothing_moves_[i] = flat_.points[i] - smoothing_moves_[i];
+        filter_pass(sigma_c, directions, -inflation, neighbor_counts, is_held, &smoothing_moves_);
+      }
       result.iterations = iteration + 1;
     }
     std::size_t total_neighbors = 0;
@@ -297,9 +303,14 @@ class Relief_enhancer {
     });
   }
 
-  // one pass of the bilateral filter: every vertex moves by `factor` times its displacement delta_p n_p
+  // one pass of the bilateral filter: every vertex moves by `factor` times its displacement delta_p n_p.
+  // An inflating pass (`undo`: the moves of the smoothing pass before it) moves no vertex farther than its
+  // smoothing move: where a vertex has few, uneven neighbours the pair (1 - k)(1 + mu k) would otherwise
+  // amplify the modes with k > 1 (without the cap a vertex of the Nicolò scan rose 3 l off the surface, and
+  // a knife-edge crest 0.4 l above its height).
   void filter_pass(double sigma_c, const std::vector<Eigen::Vector3d>* directions, double factor,
-                   std::vector<std::size_t>& neighbor_counts, std::vector<std::uint8_t>& is_held) {
+                   std::vector<std::size_t>& neighbor_counts, std::vector<std::uint8_t>& is_held,
+                   const std::vector<Eigen::Vector3d>* undo) {
     const double radius = filter_support_in_sigmas * sigma_c;
     const double spatial = 1 / (2 * sigma_c * sigma_c);
     const double sigma_s = range_scale_ratio * sigma_c, sigma_p = direction_scale_ratio * sigma_c;
@@ -324,8 +335,13 @@ class Relief_enhancer {
         weights += w;
         weighted_heights += w * h;
       }
-      if (weights > 0 && std::isfinite(weighted_heights))
-        proposed_[i] = p + (factor * weighted_heights / weights) * n;
+      if (!(weights > 0) || !std::isfinite(weighted_heights)) return;
+      Eigen::Vector3d move = (factor * weighted_heights / weights) * n;
+      if (undo) {
+        const double length = move.norm(), limit = (*undo)[i].norm();
+        if (length > limit) move *= limit / length;
+      }
+      proposed_[i] = p + move;
     });
     apply(proposed_, is_held);
   }
@@ -363,7 +379,7 @@ class Relief_enhancer {
   Thread_local<Neighborhood_gatherer> gatherers_;
   Thread_local<std::vector<Index>> neighbors_;
   std::optional<Move_safety<FlatMesh>> safety_;
-  std::vector<Eigen::Vector3d> normals_, scratch_, proposed_;  // the filter's work arrays
+  std::vector<Eigen::Vector3d> normals_, scratch_, proposed_, smoothing_moves_;  // the filter's work arrays
   std::vector<std::uint8_t> ever_held_;
 };
 
