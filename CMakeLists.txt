@@ -6,9 +6,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(PROMINENT_BUILD_TESTS "Build the test suite" ON)
+option(PROMINENT_BUILD_TESTS "Build the test suite (and the examples it runs)" ON)
 option(PROMINENT_BUILD_EXAMPLES "Build the examples" ON)
-option(PROMINENT_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(PROMINENT_BUILD_BENCHMARKS "Configure the benchmarks and tools (target `benchmarks`, not built by default)" ON)
+option(PROMINENT_USE_CCACHE "Compile through ccache when it is installed" ON)
+
+if(PROMINENT_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(PROMINENT_CCACHE ccache)
+  if(PROMINENT_CCACHE)
+    # precompiled headers need the sloppiness; the cache key still covers the header's content
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+        ${PROMINENT_CCACHE})
+  endif()
+endif()
 
 include(GNUInstallDirs)
 
@@ -18,39 +28,31 @@ include(CGAL_Eigen3_support)
 find_package(TBB QUIET)
 include(CGAL_TBB_support)
 
-# The header-only library: generic algorithms over any FaceListGraph.
-add_library(prominent_headers INTERFACE)
-add_library(prominent::prominent ALIAS prominent_headers)
-set_target_properties(prominent_headers PROPERTIES EXPORT_NAME prominent)
-target_include_directories(prominent_headers INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(prominent_headers INTERFACE cxx_std_17)
-target_link_libraries(prominent_headers INTERFACE CGAL::CGAL CGAL::Eigen3_support)
-if(TARGET CGAL::TBB_support)
-  target_link_libraries(prominent_headers INTERFACE CGAL::TBB_support)
-endif()
-
 # Warnings are per target, never global.
 add_library(prominent_warnings INTERFACE)
 target_compile_options(prominent_warnings INTERFACE -Wall -Wextra)
 
+# The library: the compiled core, mesh I/O and the renderer (src/), and the generic headers over it.
 add_subdirectory(src)
 
+if(PROMINENT_BUILD_TESTS OR PROMINENT_BUILD_BENCHMARKS)
+  add_subdirectory(test/support)
+endif()
 if(PROMINENT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
 endif()
-if(PROMINENT_BUILD_EXAMPLES)
+if(PROMINENT_BUILD_EXAMPLES OR PROMINENT_BUILD_TESTS)
   add_subdirectory(examples)
 endif()
 if(PROMINENT_BUILD_BENCHMARKS)
-  add_subdirectory(benchmark)
+  add_subdirectory(benchmark EXCLUDE_FROM_ALL)
 endif()
 
-# Installation: headers, the CLI and a package config for find_package(prominent).
+# Installation: headers, the libraries, the CLI and a package config for find_package(prominent).
 install(DIRECTORY include/prominent DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS prominent_headers EXPORT prominentTargets)
+install(TARGETS prominent prominent_shared EXPORT prominentTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT prominentTargets NAMESPACE prominent::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/prominent)
 include(CMakePackageConfigHelpers)
@@ -58,7 +60,7 @@ configure_package_config_file(cmake/prominentConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/prominentConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/prominent)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/prominentConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/prominentConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/prominentConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/prominent)

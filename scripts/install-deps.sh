@@ -8,6 +8,7 @@ packages=(
   libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev
   libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libpng-dev libsuitesparse-dev
+  ccache
 )
 
 missing=()

@@ -1,42 +1,54 @@
-# Compiled code: mesh I/O and repair glue, the library instantiated for Surface_mesh, the CLI.
+# libprominent: the mesh-independent core (core/), mesh I/O and repair (io/) and the headless renderer
+# (render/), compiled once into position-independent objects that make both the static and the shared
+# library; then the CLI over it.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
 
-# One precompiled header for the heavy CGAL/Eigen includes, reused by every compiled target.
+file(GLOB library_sources CONFIGURE_DEPENDS core/*.cpp io/*.cpp render/*.cpp surface_mesh/*.cpp)
+add_library(prominent_objects OBJECT ${library_sources})
+set_target_properties(prominent_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(prominent_objects PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_compile_features(prominent_objects PUBLIC cxx_std_17)
+target_link_libraries(prominent_objects PUBLIC CGAL::CGAL CGAL::Eigen3_support
+                      PRIVATE PNG::PNG nlohmann_json::nlohmann_json prominent_warnings)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(prominent_objects PUBLIC CGAL::TBB_support)
+  target_compile_definitions(prominent_objects PRIVATE PROMINENT_RENDER_WITH_TBB)
+endif()
+target_precompile_headers(prominent_objects PRIVATE pch.h)
+
+# Both libraries from the same objects; users link prominent::prominent (static) or prominent::prominent_shared.
+foreach(kind STATIC SHARED)
+  if(kind STREQUAL STATIC)
+    set(name prominent)
+  else()
+    set(name prominent_shared)
+  endif()
+  add_library(${name} ${kind} $<TARGET_OBJECTS:prominent_objects>)
+  add_library(prominent::${name} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES OUTPUT_NAME prominent EXPORT_NAME ${name}
+                        VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${name} PUBLIC cxx_std_17)
+  target_link_libraries(${name} PUBLIC CGAL::CGAL CGAL::Eigen3_support PRIVATE PNG::PNG)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(${name} PUBLIC CGAL::TBB_support)
+  endif()
+endforeach()
+
+# One precompiled header for the compiled targets over the library (CLI, tests, tools).
 add_library(prominent_pch OBJECT pch.cpp)
 target_link_libraries(prominent_pch PUBLIC prominent::prominent)
 target_precompile_headers(prominent_pch PUBLIC pch.h)
-set_target_properties(prominent_pch PROPERTIES POSITION_INDEPENDENT_CODE OFF)
-
-file(GLOB io_sources CONFIGURE_DEPENDS io/*.cpp)
-add_library(prominent_io STATIC ${io_sources})
-add_library(prominent::io ALIAS prominent_io)
-target_link_libraries(prominent_io PUBLIC prominent::prominent PRIVATE prominent_warnings nlohmann_json::nlohmann_json)
-target_precompile_headers(prominent_io REUSE_FROM prominent_pch)
-
-file(GLOB surface_mesh_sources CONFIGURE_DEPENDS surface_mesh/*.cpp)
-add_library(prominent_surface_mesh STATIC ${surface_mesh_sources})
-add_library(prominent::surface_mesh ALIAS prominent_surface_mesh)
-target_link_libraries(prominent_surface_mesh PUBLIC prominent::prominent PRIVATE prominent_warnings)
-target_precompile_headers(prominent_surface_mesh REUSE_FROM prominent_pch)
-
-# The headless renderer: plain C++ over flat arrays (no CGAL), PNG through libpng.
-find_package(PNG REQUIRED)
-file(GLOB render_sources CONFIGURE_DEPENDS render/*.cpp)
-add_library(prominent_render STATIC ${render_sources})
-add_library(prominent::render ALIAS prominent_render)
-target_include_directories(prominent_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_compile_features(prominent_render PUBLIC cxx_std_17)
-target_link_libraries(prominent_render PRIVATE PNG::PNG prominent_warnings)
-if(TARGET TBB::tbb)
-  target_link_libraries(prominent_render PRIVATE TBB::tbb)
-  target_compile_definitions(prominent_render PRIVATE PROMINENT_RENDER_WITH_TBB)
-endif()
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(prominent_cli ${cli_sources})
 set_target_properties(prominent_cli PROPERTIES OUTPUT_NAME prominent RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(prominent_cli PRIVATE prominent_io prominent_surface_mesh prominent_render prominent_warnings
+target_include_directories(prominent_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(prominent_cli PRIVATE prominent::prominent prominent_warnings
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_precompile_headers(prominent_cli REUSE_FROM prominent_pch)
 install(TARGETS prominent_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

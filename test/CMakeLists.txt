@@ -1,12 +1,14 @@
-# One GoogleTest file per public header, all linked into one executable.
+# One GoogleTest file per public header, all linked into one executable over the compiled library.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(prominent_tests ${test_sources})
-target_link_libraries(prominent_tests PRIVATE prominent_io prominent_surface_mesh prominent_render prominent_synthetic
-                      prominent_warnings GTest::gtest_main)
-target_precompile_headers(prominent_tests REUSE_FROM prominent_pch)
+# the core's private headers (src/core, src/io) are tested too
+target_include_directories(prominent_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(prominent_tests PRIVATE prominent::prominent prominent_synthetic prominent_warnings
+                      GTest::gtest_main)
+target_precompile_headers(prominent_tests PRIVATE test_pch.h)
 target_compile_definitions(prominent_tests PRIVATE
   PROMINENT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PROMINENT_CLI_PATH="$<TARGET_FILE:prominent_cli>")
