@@ -6,6 +6,7 @@
 
 #include <prominent/io/mesh_io.h>
 
+#include "support/test_files.h"
 #include "support/test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -28,62 +29,25 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string cli = PROMINENT_CLI_PATH;
 const std::string data_dir = PROMINENT_TEST_DATA_DIR;
 
-/// What running the CLI gave.
-struct Cli_run {
-  int exit_code = -1;
-  std::string out, err;
-};
+using namespace prominent::testing;
 
-/// returns `text` quoted for the shell.
-std::string quote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-/// returns the bytes of `path`.
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-/// writes `bytes` to `path`.
-void write_file(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out << bytes;
-}
-
-/// A fresh directory for one test's files, removed at the end.
-class Temporary_directory {
- public:
-  Temporary_directory() {
-    std::random_device device;
-    path_ = fs::temp_directory_path() / ("prominent_cli_test_" + std::to_string(device()));
-    fs::create_directories(path_);
+/// runs every (arguments, expected message) case: exit code 2, the message on stderr, none of `outputs`
+/// written in `directory`, and `input` unchanged.
+void expect_usage_errors(const Temporary_directory& directory,
+                         const std::vector<std::pair<std::string, std::string>>& cases, const std::string& input,
+                         const std::vector<std::string>& outputs) {
+  const std::string original = read_file(input);
+  for (const auto& [arguments, expected] : cases) {
+    SCOPED_TRACE(arguments);
+    const Cli_run run = directory.run(arguments);
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+    for (const std::string& output : outputs) EXPECT_FALSE(fs::exists(directory.file(output))) << output;
+    EXPECT_EQ(read_file(input), original);
   }
-  ~Temporary_directory() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  /// runs `prominent` with `arguments` (already quoted), capturing stdout and stderr.
-  Cli_run run(const std::string& arguments) const {
-    const std::string out = file("stdout.txt"), err = file("stderr.txt");
-    const std::string command =
-        quote(cli) + " " + arguments + " >" + quote(out) + " 2>" + quote(err) + " </dev/null";
-    const int status = std::system(command.c_str());
-    Cli_run result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = read_file(out);
-    result.err = read_file(err);
-    fs::remove(out);
-    fs::remove(err);
-    return result;
-  }
-
- private:
-  fs::path path_;
-};
+}
 
 TEST(Cli, MalformedInputsExitOneNamingFileAndProblemWithoutOutput) {
   Temporary_directory directory;
@@ -132,7 +96,6 @@ TEST(Cli, BadArgumentsExitTwoWithoutOutput) {
   Temporary_directory directory;
   const std::string input = directory.file("octahedron.off");
   write_file(input, read_file(data_dir + "/octahedron.off"));
-  const std::string original = read_file(input);
   const std::string output = quote(directory.file("out.ply"));
   const std::string mesh = quote(input);
   const std::vector<std::pair<std::string, std::string>> cases{
@@ -148,15 +111,7 @@ TEST(Cli, BadArgumentsExitTwoWithoutOutput) {
       {"curvature " + mesh + " -o " + quote(directory.file("out.off")), "output must be a .ply file"},
       {"info", "mesh is required"},
   };
-  for (const auto& [arguments, expected] : cases) {
-    SCOPED_TRACE(arguments);
-    const Cli_run run = directory.run(arguments);
-    EXPECT_EQ(run.exit_code, 2);
-    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
-    EXPECT_FALSE(fs::exists(directory.file("out.ply")));
-    EXPECT_FALSE(fs::exists(directory.file("out.off")));
-    EXPECT_EQ(read_file(input), original);
-  }
+  expect_usage_errors(directory, cases, input, {"out.ply", "out.off"});
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
@@ -490,7 +445,6 @@ TEST(CliField, BadOptionValuesExitTwoWithoutOutput) {
   Temporary_directory directory;
   const std::string input = directory.file("octahedron.off");
   write_file(input, read_file(data_dir + "/octahedron.off"));
-  const std::string original = read_file(input);
   const std::string ply_input = directory.file("octahedron.ply");
   write_file(ply_input, read_file(data_dir + "/octahedron_binary_le.ply"));
   const std::string field = "field " + quote(input) + " -o " + quote(directory.file("out.ply"));
@@ -513,15 +467,7 @@ TEST(CliField, BadOptionValuesExitTwoWithoutOutput) {
       {"field " + quote(input) + " -o " + quote(directory.file("out.off")), "output must be a .ply file"},
       {"field " + quote(ply_input) + " -o " + quote(ply_input), "refusing to overwrite the input"},
   };
-  for (const auto& [arguments, expected] : cases) {
-    SCOPED_TRACE(arguments);
-    const Cli_run run = directory.run(arguments);
-    EXPECT_EQ(run.exit_code, 2);
-    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
-    EXPECT_FALSE(fs::exists(directory.file("out.ply")));
-    EXPECT_FALSE(fs::exists(directory.file("out.off")));
-    EXPECT_EQ(read_file(input), original);
-  }
+  expect_usage_errors(directory, cases, input, {"out.ply", "out.off"});
 }
 
 TEST(CliField, MalformedInputExitsOneWithoutOutput) {
@@ -648,7 +594,6 @@ TEST(CliEnhance, BadOptionValuesExitTwoWithoutOutput) {
   Temporary_directory directory;
   const std::string input = directory.file("octahedron.off");
   write_file(input, read_file(data_dir + "/octahedron.off"));
-  const std::string original = read_file(input);
   const std::string enhance = "enhance " + quote(input) + " -o " + quote(directory.file("out.ply"));
   const std::vector<std::pair<std::string, std::string>> cases{
       {"enhance " + quote(input), "--output is required"},
@@ -671,15 +616,7 @@ TEST(CliEnhance, BadOptionValuesExitTwoWithoutOutput) {
        "output must be a .ply, .off, .obj, .stl file"},
       {"enhance " + quote(input) + " -o " + quote(input), "refusing to overwrite the input"},
   };
-  for (const auto& [arguments, expected] : cases) {
-    SCOPED_TRACE(arguments);
-    const Cli_run run = directory.run(arguments);
-    EXPECT_EQ(run.exit_code, 2);
-    EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
-    EXPECT_FALSE(fs::exists(directory.file("out.ply")));
-    EXPECT_FALSE(fs::exists(directory.file("out.xyz")));
-    EXPECT_EQ(read_file(input), original);
-  }
+  expect_usage_errors(directory, cases, input, {"out.ply", "out.xyz"});
 }
 
 TEST(CliEnhance, MalformedInputExitsOneWithoutOutput) {

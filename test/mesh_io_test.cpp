@@ -6,6 +6,7 @@
 #include <prominent/io/mesh_io.h>
 #include <prominent/io/mesh_report.h>
 
+#include "support/test_files.h"
 #include "support/test_meshes.h"
 
 #include <CGAL/IO/polygon_soup_io.h>
@@ -41,39 +42,7 @@ const std::vector<float> octahedron_quality{0.5f, 1.5f, 2.25f, -3.f, 4.f, 0.125f
 const std::vector<std::array<std::uint8_t, 3>> octahedron_colors{{255, 0, 0},  {0, 255, 0},    {0, 0, 255},
                                                                  {10, 20, 30}, {200, 100, 50}, {1, 2, 3}};
 
-/// A fresh directory under the system temporary directory, removed at the end of the test.
-class Temporary_directory {
- public:
-  Temporary_directory() {
-    std::random_device device;
-    path_ = fs::temp_directory_path() / ("prominent_mesh_io_test_" + std::to_string(device()));
-    fs::create_directories(path_);
-  }
-  ~Temporary_directory() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  /// returns the names of the files in the directory.
-  std::vector<std::string> listing() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path_)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
- private:
-  fs::path path_;
-};
-
-/// writes `bytes` to `path`.
-void write_file(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out << bytes;
-}
-
-/// returns the bytes of `path`.
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using namespace prominent::testing;
 
 using Triangle = std::array<Point_3, 3>;
 

@@ -163,48 +163,26 @@ T load(const char* p, bool swap) {
   return value;
 }
 
-/// loads a value of type `type` stored at `p` as a double.
-double load_double(const char* p, Scalar_type type, bool swap) {
+/// loads a value of type `type` stored at `p`, converted to `Result` (floats to integers by truncation).
+template <typename Result>
+Result load_as(const char* p, Scalar_type type, bool swap) {
   switch (type) {
     case Scalar_type::int8:
-      return load<std::int8_t>(p, false);
+      return static_cast<Result>(load<std::int8_t>(p, false));
     case Scalar_type::uint8:
-      return load<std::uint8_t>(p, false);
+      return static_cast<Result>(load<std::uint8_t>(p, false));
     case Scalar_type::int16:
-      return load<std::int16_t>(p, swap);
+      return static_cast<Result>(load<std::int16_t>(p, swap));
     case Scalar_type::uint16:
-      return load<std::uint16_t>(p, swap);
+      return static_cast<Result>(load<std::uint16_t>(p, swap));
     case Scalar_type::int32:
-      return load<std::int32_t>(p, swap);
+      return static_cast<Result>(load<std::int32_t>(p, swap));
     case Scalar_type::uint32:
-      return load<std::uint32_t>(p, swap);
+      return static_cast<Result>(load<std::uint32_t>(p, swap));
     case Scalar_type::float32:
-      return load<float>(p, swap);
+      return static_cast<Result>(load<float>(p, swap));
     case Scalar_type::float64:
-      return load<double>(p, swap);
-  }
-  return 0;
-}
-
-/// loads an integer of type `type` stored at `p`.
-std::int64_t load_integer(const char* p, Scalar_type type, bool swap) {
-  switch (type) {
-    case Scalar_type::int8:
-      return load<std::int8_t>(p, false);
-    case Scalar_type::uint8:
-      return load<std::uint8_t>(p, false);
-    case Scalar_type::int16:
-      return load<std::int16_t>(p, swap);
-    case Scalar_type::uint16:
-      return load<std::uint16_t>(p, swap);
-    case Scalar_type::int32:
-      return load<std::int32_t>(p, swap);
-    case Scalar_type::uint32:
-      return load<std::uint32_t>(p, swap);
-    case Scalar_type::float32:
-      return static_cast<std::int64_t>(load<float>(p, swap));
-    case Scalar_type::float64:
-      return static_cast<std::int64_t>(load<double>(p, swap));
+      return static_cast<Result>(load<double>(p, swap));
   }
   return 0;
 }
@@ -372,7 +350,7 @@ class Binary_body_reader {
           continue;
         }
         if (stride == 0) require(element, v, size_of(property.type));
-        store_vertex_value(soup, layout, p, v, load_double(position_, property.type, swap_), xyz);
+        store_vertex_value(soup, layout, p, v, load_as<double>(position_, property.type, swap_), xyz);
         position_ += size_of(property.type);
       }
       soup.points.emplace_back(xyz[0], xyz[1], xyz[2]);
@@ -399,7 +377,7 @@ class Binary_body_reader {
         const std::size_t item = size_of(property.type);
         require(element, i, count * item);
         for (std::size_t k = 0; k < count; ++k, position_ += item)
-          add_index(load_integer(position_, property.type, swap_));
+          add_index(load_as<std::int64_t>(position_, property.type, swap_));
         end_list();
       }
     }
@@ -440,7 +418,7 @@ class Binary_body_reader {
   /// reads the count of a list.
   std::size_t read_count(const Ply_element& element, std::size_t i, const Ply_property& property) {
     require(element, i, size_of(property.count_type));
-    const std::int64_t count = load_integer(position_, property.count_type, swap_);
+    const std::int64_t count = load_as<std::int64_t>(position_, property.count_type, swap_);
     position_ += size_of(property.count_type);
     if (count < 0)
       throw file_error(path_, element.name + " " + std::to_string(i) + " has a negative list length");

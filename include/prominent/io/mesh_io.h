@@ -6,6 +6,8 @@
 // prominent::io). Reading never alters the file; writing is atomic (temporary file, then rename) and
 // refuses to overwrite the file that was read.
 
+#include <prominent/core/array_mesh.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -78,6 +80,14 @@ struct Write_options {
 /// (geometry only). Atomic: writes `path` + a temporary suffix, then renames. Throws `Mesh_io_error`.
 void write_mesh(const std::string& path, const Mesh& mesh, const Vertex_table& attributes = {},
                 const Write_options& options = {});
+
+/// returns the array mesh of `mesh` for the compiled core: vertex i is the vertex of index i.
+/// \pre `mesh` has no garbage (as `read_mesh` makes it)
+Array_mesh to_array_mesh(const Mesh& mesh);
+
+/// moves the vertices of `mesh` to `points` (one per vertex, in index order).
+/// \pre `mesh` has no garbage and `points.size() == mesh.number_of_vertices()`
+void set_points(Mesh& mesh, const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace prominent::io
 
