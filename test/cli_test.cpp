@@ -36,8 +36,8 @@ using namespace prominent::testing;
 /// runs every (arguments, expected message) case: exit code 2, the message on stderr, none of `outputs`
 /// written in `directory`, and `input` unchanged.
 void expect_usage_errors(const Temporary_directory& directory,
-                         const std::vector<std::pair<std::string, std::string>>& cases, const std::string& input,
-                         const std::vector<std::string>& outputs) {
+                         const std::vector<std::pair<std::string, std::string>>& cases,
+                         const std::string& input, const std::vector<std::string>& outputs) {
   const std::string original = read_file(input);
   for (const auto& [arguments, expected] : cases) {
     SCOPED_TRACE(arguments);

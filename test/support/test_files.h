@@ -5,11 +5,11 @@
 // Files for the tests: a scratch directory removed at the end of a test, whole-file reads and writes, and
 // runs of the `prominent` executable with their exit code and output.
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -84,7 +84,9 @@ class Temporary_directory {
 
 #ifdef PROMINENT_CLI_PATH
   /// runs `prominent` with `arguments` (already quoted).
-  Cli_run run(const std::string& arguments) const { return run_program(PROMINENT_CLI_PATH, arguments); }
+  Cli_run run(const std::string& arguments) const {
+    return run_program(PROMINENT_CLI_PATH, arguments);
+  }
 #endif
 
  private:

@@ -70,7 +70,8 @@ Mesh_copy<TriangleMesh> copy_mesh(const TriangleMesh& tmesh, VertexPointMap vpm)
 template <typename Value, typename TriangleMesh, typename VertexMap>
 std::vector<Value> read_scalars(const Mesh_copy<TriangleMesh>& copy, VertexMap map) {
   std::vector<Value> values(copy.size());
-  for (std::size_t i = 0; i < copy.size(); ++i) values[i] = Value(CGAL::to_double(get(map, copy.vertices[i])));
+  for (std::size_t i = 0; i < copy.size(); ++i)
+    values[i] = Value(CGAL::to_double(get(map, copy.vertices[i])));
   return values;
 }
 
@@ -108,7 +109,8 @@ void write_points(const Mesh_copy<TriangleMesh>& copy, const std::vector<Eigen::
                   const std::vector<Eigen::Vector3d>& points, VertexPointMap vpm) {
   using Point_3 = typename boost::property_traits<VertexPointMap>::value_type;
   for (std::size_t i = 0; i < copy.size(); ++i)
-    if (points[i] != original[i]) put(vpm, copy.vertices[i], Point_3(points[i].x(), points[i].y(), points[i].z()));
+    if (points[i] != original[i])
+      put(vpm, copy.vertices[i], Point_3(points[i].x(), points[i].y(), points[i].z()));
 }
 
 }  // namespace prominent::internal

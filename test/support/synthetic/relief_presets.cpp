@@ -11,16 +11,26 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
+/// returns the parameters of a preset without its motif: base, parameter domain, relief height and step
+/// half-width in edge lengths.
+Relief_parameters make_parameters(const char* name, const Base_surface& base,
+                                  const Eigen::Vector2d& domain_min, const Eigen::Vector2d& domain_max,
+                                  double height_in_edges, double half_width_in_edges) {
+  Relief_parameters p;
+  p.name = name;
+  p.base = base;
+  p.domain_min = domain_min;
+  p.domain_max = domain_max;
+  p.height_in_edges = height_in_edges;
+  p.half_width_in_edges = half_width_in_edges;
+  return p;
+}
+
 // A plane with a rosette inside a ring, the word "CLOUT" (strokes, arcs, corners, a T junction), an
 // underline, the letters "IV" and a small six-petal rosette.
 Relief_parameters plane_rosette_letters() {
-  Relief_parameters p;
-  p.name = "plane_rosette_letters";
-  p.base = {Base_kind::plane, 0.0};
-  p.domain_min = Eigen::Vector2d(-1.0, -0.6);
-  p.domain_max = Eigen::Vector2d(1.0, 0.6);
-  p.height_in_edges = 3.0;
-  p.half_width_in_edges = 1.5;
+  Relief_parameters p =
+      make_parameters("plane_rosette_letters", {Base_kind::plane, 0.0}, {-1.0, -0.6}, {1.0, 0.6}, 3.0, 1.5);
   Motif& m = p.motif;
   m.add_rosette(Eigen::Vector2d(-0.55, 0.0), 8, 0.07, 0.27, 0.045, 0.085, pi / 8.0);
   m.add_ring(Eigen::Vector2d(-0.55, 0.0), 0.34, 0.025);
@@ -34,13 +44,8 @@ Relief_parameters plane_rosette_letters() {
 // A cylinder patch (radius 0.6, 143 degrees around the axis) with two ring groups, a stroke running around
 // the axis, axial strokes and two strokes crossing in an X.
 Relief_parameters cylinder_rings_strokes() {
-  Relief_parameters p;
-  p.name = "cylinder_rings_strokes";
-  p.base = {Base_kind::cylinder, 0.6};
-  p.domain_min = Eigen::Vector2d(-0.75, -0.9);
-  p.domain_max = Eigen::Vector2d(0.75, 0.9);
-  p.height_in_edges = 3.0;
-  p.half_width_in_edges = 2.0;
+  Relief_parameters p = make_parameters("cylinder_rings_strokes", {Base_kind::cylinder, 0.6}, {-0.75, -0.9},
+                                        {0.75, 0.9}, 3.0, 2.0);
   Motif& m = p.motif;
   m.add_ring(Eigen::Vector2d(-0.38, 0.5), 0.2, 0.03);
   m.add_ring(Eigen::Vector2d(0.38, 0.5), 0.12, 0.025);
@@ -56,13 +61,8 @@ Relief_parameters cylinder_rings_strokes() {
 // A sphere patch (radius 1, up to 65 degrees from the pole) with concentric rings around a disc, two
 // square-wave meanders and two strokes.
 Relief_parameters sphere_meander_rings() {
-  Relief_parameters p;
-  p.name = "sphere_meander_rings";
-  p.base = {Base_kind::sphere, 1.0};
-  p.domain_min = Eigen::Vector2d(-0.8, -0.8);
-  p.domain_max = Eigen::Vector2d(0.8, 0.8);
-  p.height_in_edges = 2.5;
-  p.half_width_in_edges = 1.0;
+  Relief_parameters p =
+      make_parameters("sphere_meander_rings", {Base_kind::sphere, 1.0}, {-0.8, -0.8}, {0.8, 0.8}, 2.5, 1.0);
   Motif& m = p.motif;
   m.add_disc(Eigen::Vector2d(0.0, 0.0), 0.06);
   m.add_ring(Eigen::Vector2d(0.0, 0.0), 0.18, 0.03);
