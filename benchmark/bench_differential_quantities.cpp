@@ -21,18 +21,7 @@ namespace {
 using prominent::io::Kernel;
 using prominent::io::Mesh;
 
-/// the benchmark relief with about `vertices` vertices, generated once per size.
-const Mesh& relief_mesh(std::size_t vertices) {
-  static std::map<std::size_t, Mesh> cache;
-  auto it = cache.find(vertices);
-  if (it == cache.end())
-    it = cache
-             .emplace(vertices,
-                      prominent::benchmark::make_relief_mesh(prominent::synthetic::generate_preset_relief(
-                          "plane_rosette_letters", vertices, 0.3, false, 1)))
-             .first;
-  return it->second;
-}
+using prominent::benchmark::relief_mesh;
 
 template <typename SvdTraits>
 void jet_fitting(benchmark::State& state) {

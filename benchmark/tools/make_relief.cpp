@@ -11,8 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "prominent/io/mesh_io.h"
-#include "synthetic/synthetic_relief.h"
+#include "../relief_mesh.h"
+#include "tool_support.h"
 
 #include <array>
 #include <cctype>
@@ -28,22 +28,7 @@ namespace {
 
 namespace synthetic = prominent::synthetic;
 namespace io = prominent::io;
-
-// Builds the surface mesh of the noisy input, vertices in the relief's order.
-io::Mesh input_mesh(const synthetic::Relief& relief) {
-  io::Mesh mesh;
-  mesh.reserve(static_cast<io::Mesh::size_type>(relief.number_of_vertices()), 0,
-               static_cast<io::Mesh::size_type>(relief.triangles.size()));
-  std::vector<io::Mesh::Vertex_index> vertices;
-  vertices.reserve(relief.number_of_vertices());
-  for (const Eigen::Vector3d& x : relief.input_positions)
-    vertices.push_back(mesh.add_vertex(io::Point_3(x.x(), x.y(), x.z())));
-  for (const auto& t : relief.triangles) {
-    if (mesh.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]) == io::Mesh::null_face())
-      throw std::runtime_error("the triangulation is not a manifold mesh");  // never expected: a grid
-  }
-  return mesh;
-}
+namespace tools = prominent::tools;
 
 // The ground-truth columns.
 io::Vertex_table ground_truth(const synthetic::Relief& relief) {
@@ -100,14 +85,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "random seed (triangulation and noise)")->capture_default_str();
   app.add_option("-o,--output", output, "output mesh: .ply (with ground truth), .off, .obj or .stl")
       ->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  if (const auto exit_code = tools::parse_arguments(app, argc, argv)) return *exit_code;
 
   synthetic::Relief relief;
   try {
@@ -117,7 +95,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const io::Mesh mesh = input_mesh(relief);
+    const io::Mesh mesh = prominent::benchmark::make_relief_mesh(relief);
     io::write_mesh(output, mesh, has_ply_extension(output) ? ground_truth(relief) : io::Vertex_table{});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make_relief: %s\n", e.what());
