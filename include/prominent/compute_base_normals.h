@@ -2,6 +2,7 @@
 #ifndef PROMINENT_COMPUTE_BASE_NORMALS_H
 #define PROMINENT_COMPUTE_BASE_NORMALS_H
 
+#include <prominent/core/base_normals.h>
 #include <prominent/internal/mesh_arrays.h>
 #include <prominent/internal/mesh_scale.h>
 #include <prominent/internal/parallel.h>
@@ -26,22 +27,6 @@
 
 namespace prominent {
 
-/// What `compute_base_normals` did.
-struct Base_normals_result {
-  std::size_t number_of_vertices = 0;
-  /// vertices whose weighted face normals have no area or cancel out: they get their area-weighted vertex
-  /// normal instead (the zero vector for a vertex without faces)
-  std::size_t number_of_degenerate = 0;
-  double median_edge_length = 0;  ///< l, the mesh scale
-  double base_scale = 0;          ///< resolved sigma_b, mesh units
-  /// faces averaged per vertex (~ (2 sigma_b / l)^2 * 7), the cost driver when the faces are summed one
-  /// by one
-  double mean_faces_per_vertex = 0;
-  /// whether the faces were summed by patches (large meshes at a large sigma_b) rather than one by one
-  bool is_summed_by_patches = false;
-  std::size_t number_of_patches = 0;   ///< the patches the faces were summed in (0 when one by one)
-  double mean_patches_per_vertex = 0;  ///< patches summed per vertex, the cost driver of the patch sums
-};
 
 namespace internal {
 

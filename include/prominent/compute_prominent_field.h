@@ -2,6 +2,7 @@
 #ifndef PROMINENT_COMPUTE_PROMINENT_FIELD_H
 #define PROMINENT_COMPUTE_PROMINENT_FIELD_H
 
+#include <prominent/core/prominent_field.h>
 #include <prominent/compute_base_normals.h>
 #include <prominent/compute_relief_directions.h>
 #include <prominent/compute_smooth_field.h>
@@ -15,23 +16,6 @@
 
 namespace prominent {
 
-/// What `compute_prominent_field` did.
-struct Prominent_field_result {
-  bool is_solved = false;  ///< the field solve succeeded
-  Differential_quantities_result differential_quantities;
-  Base_normals_result base_normals;
-  Relief_directions_result relief_directions;
-  Smooth_field_result field;
-  double median_edge_length = 0;   ///< l
-  double curvature_threshold = 0;  ///< resolved c_kappa / l (mesh units^-1)
-  double strength_threshold = 0;   ///< resolved, mesh units
-  double residual_threshold = 0;
-  std::size_t number_of_vertices = 0;
-  /// vertices per branch of Eq. 2: low curvature, low ratio (alpha = 1), high ratio (alpha = 0), blend
-  std::array<std::size_t, 4> alpha_branches{};
-  /// vertices per branch of Eq. 4: none (beta = 0), ridge/valley, step edge, both
-  std::array<std::size_t, 4> beta_branches{};
-};
 
 namespace internal {
 

@@ -2,6 +2,7 @@
 #ifndef PROMINENT_COMPUTE_RELIEF_DIRECTIONS_H
 #define PROMINENT_COMPUTE_RELIEF_DIRECTIONS_H
 
+#include <prominent/core/relief_directions.h>
 #include <prominent/compute_base_normals.h>
 #include <prominent/internal/height_image_fit.h>
 #include <prominent/internal/mesh_arrays.h>
@@ -25,22 +26,6 @@
 
 namespace prominent {
 
-/// What `compute_relief_directions` did.
-struct Relief_directions_result {
-  std::size_t number_of_vertices = 0;
-  std::size_t number_of_widened = 0;         ///< vertices whose neighbourhood had to grow to hold a cubic fit
-  std::size_t number_of_quadratic_fits = 0;  ///< the cubic was not determined: fitted a quadratic
-  /// no fit (too few neighbours, a degenerate neighbourhood or no normal): the direction is an arbitrary
-  /// unit tangent (zero without a normal), the residual 1, the strength and the curvature 0
-  std::size_t number_of_failures = 0;
-  /// surface normal nearly orthogonal to the base normal, where the lift along the base normal is
-  /// unstable: the step direction was projected orthogonally on the tangent plane instead
-  std::size_t number_of_projected = 0;
-  double median_edge_length = 0;           ///< l, the mesh scale
-  double fit_radius = 0;                   ///< resolved R, mesh units
-  bool has_computed_base_normals = false;  ///< no `base_normal_map` was given
-  Base_normals_result base_normals;        ///< what the base normals did, when they were computed here
-};
 
 namespace internal {
 

@@ -34,7 +34,7 @@ Smooth_field_result compute_smooth_field(const TriangleMesh& tmesh, DirectionMap
   using Vector_3 = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type::Vector_3;
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tmesh));
-  internal::Smooth_field_settings settings;
+  Smooth_field_settings settings;
   settings.representation =
       choose_parameter(get_parameter(np, internal_np::field_representation), settings.representation);
   settings.solver = choose_parameter(get_parameter(np, internal_np::field_solver), settings.solver);

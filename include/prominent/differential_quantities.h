@@ -11,6 +11,8 @@
 //   normals point outwards (the sign therefore follows the mesh orientation);
 // - (t1, t2, normal) is a right-handed orthonormal frame: t2 = normal x t1.
 
+#include <prominent/core/differential_quantities.h>
+
 #include <array>
 #include <cstddef>
 
@@ -31,17 +33,6 @@ struct Differential_quantities {
   bool is_fallback = false;  ///< too few neighbours: normal from the 1-ring, zero curvature
 };
 
-/// What `estimate_differential_quantities` did.
-struct Differential_quantities_result {
-  std::size_t number_of_vertices = 0;
-  std::size_t number_of_widened = 0;          ///< vertices whose neighbourhood had to grow to fit the jet
-  std::size_t number_of_fallbacks = 0;        ///< vertices given the 1-ring normal and zero curvature
-  std::size_t number_of_ill_conditioned = 0;  ///< fits whose condition number exceeded 1e12
-  double median_edge_length = 0;              ///< l, the mesh scale
-  double neighborhood_radius = 0;             ///< resolved radius (mesh units), 0 when rings were used
-  int neighborhood_rings = 0;
-  int jet_degree = 0;
-};
 
 }  // namespace prominent
 

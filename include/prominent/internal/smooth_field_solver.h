@@ -11,6 +11,7 @@
 // lambda sum_p beta_p |z_p - e^{i m psi_p}|^2 d_p with d_p the vertex's total weight. A connected component
 // without any constraint gets a tiny pull towards the given directions instead of a singular system.
 
+#include <prominent/core/smooth_field.h>
 #include <prominent/internal/aggregation_multigrid.h>
 #include <prominent/internal/connection_laplacian.h>
 #include <prominent/internal/flat_mesh.h>
@@ -31,36 +32,6 @@
 
 namespace prominent {
 
-/// How the smooth field represents a direction.
-enum class Field_representation {
-  line,   ///< doubled angle: a line field, insensitive to the signs of the constraints (default)
-  vector  ///< the paper's single angle: constraints are first oriented consistently by a traversal
-};
-
-/// Which sparse solver of CGAL's Eigen solver traits solves the field.
-enum class Field_solver {
-  conjugate_gradient,  ///< multigrid-preconditioned CG, warm-started from transported constraints (default)
-  direct               ///< sparse LDLT factorisation
-};
-
-/// What the smooth field solve did.
-struct Smooth_field_result {
-  bool is_solved = false;        ///< the solver converged (or the system was empty)
-  double relative_residual = 0;  ///< |A z - b| / |b| of the linear system
-  std::size_t iterations = 0;    ///< solver iterations (0 for the direct solver)
-  std::size_t number_of_constrained = 0;
-  std::size_t number_of_free = 0;
-  std::size_t number_of_unconstrained_components = 0;  ///< components solved with the pull instead
-  std::size_t number_of_degenerate_corners = 0;        ///< triangle corners whose cotangent was dropped
-  std::size_t number_of_vanishing = 0;  ///< free vertices where |z| ~ 0: the given direction was kept
-};
-
-/// default relative residual at which the field's conjugate gradient stops. On the 100k-vertex relief of
-/// the speed benchmark the field then differs from a 1e-10 solve by 4e-5 degrees on average and 0.011
-/// at most (1e-7: 8e-7 and 2e-4), far under its 2-degree error against the truth, in 8 iterations
-/// instead of 11 (benchmark/RESULTS-field.md §8).
-constexpr double default_solver_tolerance = 1e-5;
-
 namespace internal {
 
 using Complex = std::complex<double>;
@@ -75,13 +46,6 @@ constexpr double unconstrained_pull = 1e-3;
 /// below this fraction of the typical magnitude, a solved z carries no reliable direction.
 constexpr double vanishing_magnitude = 1e-9;
 
-struct Smooth_field_settings {
-  Field_representation representation = Field_representation::line;
-  Field_solver solver = Field_solver::conjugate_gradient;
-  double constraint_weight = 0;                 ///< 0: hard (Dirichlet) constraints; > 0: soft, this lambda
-  double tolerance = default_solver_tolerance;  ///< relative residual of the iterative solver
-  int maximal_iterations = 5000;
-};
 
 /// Input per vertex: unit normal, tangent direction r (any length; zero means none), and beta in [0, 1].
 struct Field_input {

@@ -30,8 +30,8 @@ struct Field_settings {
   double literal_edge_threshold = 0;  ///< the paper's theta on the absolute residual; 0: off
   /// 0: hard (Dirichlet) constraints, > 0 soft; the default is compute_prominent_field's
   double constraint_weight = internal::default_constraint_weight;
-  Field_representation representation = internal::Smooth_field_settings{}.representation;
-  Field_solver solver = internal::Smooth_field_settings{}.solver;
+  Field_representation representation = Smooth_field_settings{}.representation;
+  Field_solver solver = Smooth_field_settings{}.solver;
   int threads = 0;                       ///< 0: TBB's choice
   std::function<void(double)> progress;  ///< optional, called with the fraction done of the whole chain
 };

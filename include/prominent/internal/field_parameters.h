@@ -1,0 +1,121 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_INTERNAL_FIELD_PARAMETERS_H
+#define PROMINENT_INTERNAL_FIELD_PARAMETERS_H
+
+// The unpacking of the field chain's named parameters into the core's settings structs, written once for
+// every generic function that takes them (the field's stages, the whole chain, and the enhancement, which
+// forwards them to the chain). Each default is the settings struct's own member initialiser.
+
+#include <prominent/core/prominent_field.h>
+#include <prominent/parameters.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <functional>
+#include <type_traits>
+
+namespace CGAL {
+class Eigen_svd;
+}  // namespace CGAL
+
+namespace prominent {
+class Normal_equations_svd_traits;
+
+namespace internal {
+
+/// returns the `Jet_solver` of the `SvdTraits` type given as `svd_traits`.
+template <typename SvdTraits>
+constexpr Jet_solver jet_solver_of() {
+  static_assert(
+      std::is_same_v<SvdTraits, Normal_equations_svd_traits> || std::is_same_v<SvdTraits, CGAL::Eigen_svd>,
+      "svd_traits: the compiled jet fitting takes prominent::Normal_equations_svd_traits or "
+      "CGAL::Eigen_svd");
+  return std::is_same_v<SvdTraits, CGAL::Eigen_svd> ? Jet_solver::cgal_svd : Jet_solver::normal_equations;
+}
+
+/// returns `settings` with `number_of_threads` and `progress_callback` of `np`, when given.
+template <typename Settings, typename NamedParameters>
+Settings with_execution_parameters(Settings settings, const NamedParameters& np) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  settings.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), settings.threads);
+  settings.progress = choose_parameter(get_parameter(np, internal_np::progress_callback), settings.progress);
+  return settings;
+}
+
+/// the settings of `estimate_differential_quantities` given by `np`.
+template <typename NamedParameters>
+Differential_quantities_settings differential_quantities_settings_from(const NamedParameters& np) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Differential_quantities_settings settings;
+  settings.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), settings.rings);
+  settings.radius = choose_parameter(get_parameter(np, internal_np::neighborhood_radius), settings.radius);
+  settings.degree = choose_parameter(get_parameter(np, internal_np::jet_degree), settings.degree);
+  using Svd_traits =
+      typename CGAL::internal_np::Lookup_named_param_def<internal_np::svd_traits_t, NamedParameters,
+                                                         Normal_equations_svd_traits>::type;
+  settings.solver = jet_solver_of<Svd_traits>();
+  return with_execution_parameters(settings, np);
+}
+
+/// the settings of `compute_base_normals` given by `np`.
+template <typename NamedParameters>
+Base_normals_settings base_normals_settings_from(const NamedParameters& np) {
+  Base_normals_settings settings;
+  settings.base_scale = parameters::choose_parameter(parameters::get_parameter(np, internal_np::base_scale),
+                                                     settings.base_scale);
+  return with_execution_parameters(settings, np);
+}
+
+/// the settings of `compute_relief_directions` given by `np`.
+template <typename NamedParameters>
+Relief_directions_settings relief_directions_settings_from(const NamedParameters& np) {
+  Relief_directions_settings settings;
+  settings.fit_radius = parameters::choose_parameter(parameters::get_parameter(np, internal_np::fit_radius),
+                                                     settings.fit_radius);
+  return with_execution_parameters(settings, np);
+}
+
+/// `defaults` overridden by the smooth field's parameters given in `np`.
+template <typename NamedParameters>
+Smooth_field_settings smooth_field_settings_from(const NamedParameters& np, Smooth_field_settings defaults) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Smooth_field_settings settings = defaults;
+  settings.representation =
+      choose_parameter(get_parameter(np, internal_np::field_representation), settings.representation);
+  settings.solver = choose_parameter(get_parameter(np, internal_np::field_solver), settings.solver);
+  settings.constraint_weight =
+      choose_parameter(get_parameter(np, internal_np::constraint_weight), settings.constraint_weight);
+  settings.tolerance = choose_parameter(get_parameter(np, internal_np::solver_tolerance), settings.tolerance);
+  settings.maximal_iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                                                 settings.maximal_iterations);
+  return settings;
+}
+
+/// the settings of the whole field chain (`compute_prominent_field`) given by `np`.
+template <typename NamedParameters>
+Field_settings field_settings_from(const NamedParameters& np) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Field_settings settings = with_execution_parameters(Field_settings{}, np);
+  settings.jets = differential_quantities_settings_from(np);
+  settings.base_scale = base_normals_settings_from(np).base_scale;
+  settings.fit_radius = relief_directions_settings_from(np).fit_radius;
+  settings.curvature_threshold =
+      choose_parameter(get_parameter(np, internal_np::curvature_threshold), settings.curvature_threshold);
+  settings.residual_threshold =
+      choose_parameter(get_parameter(np, internal_np::residual_threshold), settings.residual_threshold);
+  settings.strength_threshold =
+      choose_parameter(get_parameter(np, internal_np::strength_threshold), settings.strength_threshold);
+  settings.literal_edge_threshold = choose_parameter(get_parameter(np, internal_np::literal_edge_threshold),
+                                                     settings.literal_edge_threshold);
+  settings.smooth = smooth_field_settings_from(np, settings.smooth);
+  return settings;
+}
+
+}  // namespace internal
+}  // namespace prominent
+
+#endif  // PROMINENT_INTERNAL_FIELD_PARAMETERS_H
