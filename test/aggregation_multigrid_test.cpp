@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#include <prominent/internal/aggregation_multigrid.h>
+#include "core/aggregation_multigrid.h"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>

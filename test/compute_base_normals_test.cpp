@@ -3,6 +3,8 @@
 
 #include <prominent/compute_base_normals.h>
 
+#include "core/base_normal_estimator.h"
+
 #include "support/test_meshes.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -115,7 +117,7 @@ TYPED_TEST(BaseNormals, ResolveTheScaleInEdgeLengthsOrMeshUnits) {
   base_normals(mesh, result);
   EXPECT_GT(result.median_edge_length, 0.);
   EXPECT_DOUBLE_EQ(result.base_scale,
-                   prominent::internal::default_base_scale_factor * result.median_edge_length);
+                   prominent::Base_normals_settings{}.base_scale.resolve(result.median_edge_length));
   base_normals(mesh, result, prominent::parameters::base_scale(0.25));
   EXPECT_DOUBLE_EQ(result.base_scale, 0.25);
   base_normals(mesh, result, prominent::parameters::base_scale(prominent::edge_lengths(2)));
@@ -220,10 +222,9 @@ template <typename Mesh>
 std::vector<Eigen::Vector3d> patch_sum_base_normals(const Mesh& mesh, double sigma, int threads,
                                                     prominent::Base_normals_result& result) {
   namespace internal = prominent::internal;
-  const auto flat = internal::make_flat_mesh(mesh, get(CGAL::vertex_point, mesh),
-                                             get(CGAL::dynamic_vertex_property_t<internal::Index>(), mesh));
-  const internal::Base_normal_estimator<internal::Flat_mesh<Mesh>> estimator(
-      flat, sigma, internal::Base_normal_summation::by_patches);
+  const auto copy = internal::copy_mesh(mesh, get(CGAL::vertex_point, mesh));
+  const internal::Base_normal_estimator estimator(copy.mesh, sigma,
+                                                  internal::Base_normal_summation::by_patches);
   result = prominent::Base_normals_result();
   return estimator.run(threads, {}, result);
 }

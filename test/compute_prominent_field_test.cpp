@@ -1,6 +1,8 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include <prominent/compute_prominent_field.h>
 
+#include "core/feature_direction_rule.h"
+
 #include <synthetic/synthetic_relief.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

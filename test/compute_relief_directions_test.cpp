@@ -5,6 +5,9 @@
 
 #include <prominent/compute_relief_directions.h>
 
+#include "core/height_image_fit.h"
+#include "core/step_edge_fit.h"
+
 #include "support/test_meshes.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>

@@ -98,7 +98,8 @@ TEST(ExtractCurves, StepEdgeGivesOneReliefEdgeAtTheStep) {
   ASSERT_TRUE(values.result.is_solved);
   Polylines lines;
   prominent::extract_curves(mesh, mesh.points(), prominent::Curve_type::relief_edge,
-                            values.differential_quantities, values.relief_curvatures, values.relief_strengths,
+                            prominent::surface_mesh::to_kernel_quantities(values.differential_quantities),
+                            values.relief_curvatures, values.relief_strengths,
                             values.result.strength_threshold, lines);
   ASSERT_EQ(lines.size(), 1u);
   const double l = values.result.median_edge_length;
@@ -117,7 +118,8 @@ TEST(ExtractCurves, RidgeAndValleyAtTheCrest) {
   for (const double sign : {1.0, -1.0}) {
     const Mesh mesh = make_grid(10, 40, [sign](double x, double) { return sign * 2 * std::exp(-x * x / 8); });
     prominent::Differential_quantities_result result;
-    const auto quantities = prominent::surface_mesh::estimate_curvature(mesh, {}, result);
+    const auto quantities = prominent::surface_mesh::to_kernel_quantities(
+        prominent::surface_mesh::estimate_curvature(mesh, {}, result));
     Polylines lines;
     const auto type = sign > 0 ? prominent::Curve_type::ridge : prominent::Curve_type::valley;
     prominent::extract_curves(mesh, mesh.points(), type, quantities, {}, {}, 0.1, lines);

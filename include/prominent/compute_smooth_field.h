@@ -2,11 +2,14 @@
 #ifndef PROMINENT_COMPUTE_SMOOTH_FIELD_H
 #define PROMINENT_COMPUTE_SMOOTH_FIELD_H
 
-#include <prominent/internal/mesh_arrays.h>
-#include <prominent/internal/smooth_field_solver.h>
+#include <prominent/core/smooth_field.h>
+#include <prominent/internal/field_parameters.h>
+#include <prominent/internal/mesh_copy.h>
 #include <prominent/parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
+
+#include <vector>
 
 namespace prominent {
 
@@ -29,29 +32,16 @@ template <typename TriangleMesh, typename DirectionMap, typename BetaMap, typena
 Smooth_field_result compute_smooth_field(const TriangleMesh& tmesh, DirectionMap direction_map,
                                          BetaMap beta_map, FieldMap field_map,
                                          const NamedParameters& np = CGAL::parameters::default_values()) {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  using Vector_3 = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type::Vector_3;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tmesh));
-  Smooth_field_settings settings;
-  settings.representation =
-      choose_parameter(get_parameter(np, internal_np::field_representation), settings.representation);
-  settings.solver = choose_parameter(get_parameter(np, internal_np::field_solver), settings.solver);
-  settings.constraint_weight = choose_parameter(get_parameter(np, internal_np::constraint_weight), 0.);
-  settings.tolerance = choose_parameter(get_parameter(np, internal_np::solver_tolerance), settings.tolerance);
-  settings.maximal_iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
-                                                 settings.maximal_iterations);
-
-  const auto arrays = internal::mesh_arrays(tmesh, vpm, np);
-  const internal::Flat_mesh<TriangleMesh>& flat = arrays->flat;
-  const internal::Field_input input = internal::make_field_input(
-      flat, direction_map, beta_map, get_parameter(np, CGAL::internal_np::vertex_normal_map));
+  const auto vpm =
+      parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                   get_const_property_map(CGAL::vertex_point, tmesh));
+  const auto copy = internal::copy_mesh(tmesh, vpm);
   std::vector<Eigen::Vector3d> field;
-  const Smooth_field_result result =
-      internal::Smooth_field_solver<internal::Flat_mesh<TriangleMesh>>(flat, input, settings).run(field);
-  for (std::size_t i = 0; i < flat.size(); ++i)
-    put(field_map, flat.vertices[i], Vector_3(field[i].x(), field[i].y(), field[i].z()));
+  const Smooth_field_result result = core::compute_smooth_field(
+      copy.mesh, internal::read_if_given<CGAL::internal_np::vertex_normal_map_t>(np, copy),
+      internal::read_vectors(copy, direction_map), internal::read_scalars<double>(copy, beta_map),
+      internal::smooth_field_settings_from(np, Smooth_field_settings{}), field);
+  internal::write_vectors(copy, field, field_map);
   return result;
 }
 

@@ -2,14 +2,15 @@
 #ifndef PROMINENT_ESTIMATE_DIFFERENTIAL_QUANTITIES_H
 #define PROMINENT_ESTIMATE_DIFFERENTIAL_QUANTITIES_H
 
+#include <prominent/core/differential_quantities.h>
 #include <prominent/differential_quantities.h>
-#include <prominent/internal/differential_quantities_estimator.h>
+#include <prominent/internal/field_parameters.h>
+#include <prominent/internal/mesh_copy.h>
 #include <prominent/parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
-#include <functional>
-#include <type_traits>
+#include <vector>
 
 namespace prominent {
 
@@ -23,33 +24,25 @@ namespace prominent {
 /// \tparam TriangleMesh a model of `FaceListGraph`; triangles only
 /// \tparam VertexDQMap a writable vertex property map with value type `Differential_quantities<Kernel>`
 /// \param np accepts `vertex_point_map`, `geom_traits`, `neighborhood_rings`, `neighborhood_radius`,
-///        `jet_degree`, `svd_traits`, `number_of_threads`, `progress_callback` (see parameters.h)
+///        `jet_degree`, `svd_traits` (`prominent::Normal_equations_svd_traits` or `CGAL::Eigen_svd`: the
+///        fitting is compiled for these two), `number_of_threads`, `progress_callback` (see parameters.h)
 /// \pre `2 <= jet_degree <= 4`
 template <typename TriangleMesh, typename VertexDQMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Differential_quantities_result estimate_differential_quantities(
     const TriangleMesh& tmesh, VertexDQMap dq_map,
     const NamedParameters& np = CGAL::parameters::default_values()) {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
   using Geom_traits = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tmesh));
-  const auto svd =
-      choose_parameter(get_parameter(np, internal_np::svd_traits), Normal_equations_svd_traits());
-
-  internal::Differential_quantities_settings settings;
-  settings.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), settings.rings);
-  settings.radius = choose_parameter(get_parameter(np, internal_np::neighborhood_radius), Length{});
-  settings.degree = choose_parameter(get_parameter(np, internal_np::jet_degree), settings.degree);
-  settings.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), settings.threads);
-  settings.progress =
-      choose_parameter(get_parameter(np, internal_np::progress_callback), std::function<void(double)>());
-
-  using Svd_traits = std::decay_t<decltype(svd)>;
-  internal::Differential_quantities_estimator<TriangleMesh, Geom_traits, Svd_traits> estimator(
-      internal::mesh_arrays(tmesh, vpm, np), settings);
-  return estimator.run(dq_map);
+  const auto vpm =
+      parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                   get_const_property_map(CGAL::vertex_point, tmesh));
+  const auto copy = internal::copy_mesh(tmesh, vpm);
+  std::vector<Jet_quantities> quantities;
+  const Differential_quantities_result result = core::estimate_differential_quantities(
+      copy.mesh, internal::differential_quantities_settings_from(np), quantities);
+  for (std::size_t i = 0; i < copy.size(); ++i)
+    put(dq_map, copy.vertices[i], to_differential_quantities<Geom_traits>(quantities[i]));
+  return result;
 }
 
 }  // namespace prominent

@@ -18,14 +18,14 @@ namespace prominent {
 namespace internal_np {
 
 // ---- differential quantities (estimate_differential_quantities.h) ----
-/// number of rings of the jet-fitting neighbourhood; default 2. Ignored when `neighborhood_radius` > 0.
+/// see Differential_quantities_settings::rings (core/differential_quantities.h)
 enum neighborhood_rings_t { neighborhood_rings };
-/// radius of the jet-fitting neighbourhood (vertices reached by connectivity within it); default none.
+/// see Differential_quantities_settings::radius
 enum neighborhood_radius_t { neighborhood_radius };
-/// degree of the fitted jet, 2 to 4; default 3 (3 is needed for `b0..b3`).
+/// see Differential_quantities_settings::degree
 enum jet_degree_t { jet_degree };
-/// a model of CGAL's `SvdTraits` used to solve the jet least-squares system; default
-/// `prominent::Normal_equations_svd_traits` (CGAL's own is `CGAL::Eigen_svd`).
+/// `prominent::Normal_equations_svd_traits()` or `CGAL::Eigen_svd()`, see
+/// Differential_quantities_settings::solver
 enum svd_traits_t { svd_traits };
 
 // ---- execution (every algorithm) ----
@@ -34,21 +34,15 @@ enum number_of_threads_t { number_of_threads };
 /// a callable `void(double fraction_done)` invoked from the calling thread between blocks of work.
 enum progress_callback_t { progress_callback };
 
-/// internal, not a user parameter: `std::shared_ptr<const internal::Mesh_arrays<TriangleMesh>>`, the flat
-/// copy of the mesh made once by an algorithm that calls several others (internal/mesh_arrays.h).
-enum mesh_arrays_t { mesh_arrays };
-
 // ---- prominent field (compute_prominent_field.h and its parts) ----
 // (tags of the field issue are added here)
 // -- field block: base normals and relief directions (compute_base_normals.h, compute_relief_directions.h)
-/// the Gaussian scale sigma_b of the base normals (METHOD.md §2), a `Length`; faces are gathered by
-/// connectivity within 2 sigma_b; default `edge_lengths(8)`.
+/// see Base_normals_settings::base_scale (core/base_normals.h)
 enum base_scale_t { base_scale };
 /// input: a readable vertex property map of base normals (`Vector_3`, oriented like the surface normals);
 /// computed with `compute_base_normals` when absent.
 enum base_normal_map_t { base_normal_map };
-/// the radius R of the local height image and of the step-edge disk (METHOD.md §2-3), a `Length`;
-/// neighbours are gathered by connectivity within it; default `edge_lengths(3.5)`.
+/// see Relief_directions_settings::fit_radius (core/relief_directions.h)
 enum fit_radius_t { fit_radius };
 /// output: a writable vertex property map receiving the relative step-edge residual eps_r in [0, 1]
 /// (`FT`; 0 for a perfect step, 1 where there is no relief or the fit failed).
@@ -61,15 +55,14 @@ enum relief_strength_map_t { relief_strength_map };
 enum relief_curvature_map_t { relief_curvature_map };
 // -- end of field block: base normals and relief directions
 // -- field block: the smooth field (compute_smooth_field.h)
-/// `prominent::Field_representation::line` (default, doubled angle) or `::vector` (the paper's).
+/// see Smooth_field_settings::representation (core/smooth_field.h)
 enum field_representation_t { field_representation };
-/// `prominent::Field_solver::conjugate_gradient` (default) or `::direct`.
+/// see Smooth_field_settings::solver
 enum field_solver_t { field_solver };
-/// 0 (default): constrained vertices keep their direction exactly (Dirichlet); lambda > 0: soft
-/// constraints weighted lambda * beta relative to the smoothness term.
+/// see Smooth_field_settings::constraint_weight (the chain's default: Field_settings::smooth)
 enum constraint_weight_t { constraint_weight };
-/// relative residual at which the iterative field solver stops; default `default_solver_tolerance`, 1e-5. The
-/// iteration limit is CGAL's `number_of_iterations` (default 5000).
+/// see Smooth_field_settings::tolerance; the iteration limit is CGAL's `number_of_iterations`
+/// (Smooth_field_settings::maximal_iterations)
 enum solver_tolerance_t { solver_tolerance };
 // -- end of field block: the smooth field
 // -- field block: the whole chain (compute_prominent_field.h); every map given to the chain is an output
@@ -85,13 +78,13 @@ enum beta_map_t { beta_map };
 enum feature_direction_map_t { feature_direction_map };
 /// output: the normal curvature along the prominent direction, k1<s,t1>^2 + k2<s,t2>^2 (`FT`).
 enum prominent_curvature_map_t { prominent_curvature_map };
-/// c_kappa of Eq. 2 and 4: curvatures below c_kappa / l count as flat; default in compute_prominent_field.h.
+/// see Field_settings::curvature_threshold (core/prominent_field.h)
 enum curvature_threshold_t { curvature_threshold };
-/// the step-edge test of Eq. 4 passes below this relative residual eps_r in [0, 1].
+/// see Field_settings::residual_threshold
 enum residual_threshold_t { residual_threshold };
-/// ... and above this step strength (a `Length`: the height variation of the fitted step).
+/// see Field_settings::strength_threshold
 enum strength_threshold_t { strength_threshold };
-/// the paper's literal step test instead: absolute residual below theta / l with theta this value.
+/// see Field_settings::literal_edge_threshold
 enum literal_edge_threshold_t { literal_edge_threshold };
 // -- end of field block: the whole chain
 

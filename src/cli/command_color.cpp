@@ -45,7 +45,7 @@ int run_color(const Color_options& options) {
     // the scalar averaged along the field's feature lines (benchmark/RESULTS-coloring.md: at noise 0.3 l,
     // Spearman 0.90 against 0.81 for Eq. 9 as printed, with 2 l along and 0.5 l across)
     const double l = values.result.median_edge_length;
-    std::vector<surface_mesh::Kernel::Vector_3> normals;
+    std::vector<Eigen::Vector3d> normals;
     normals.reserve(scalars.size());
     for (const auto& dq : values.differential_quantities) normals.push_back(dq.normal);
     scalars = smooth_along_field(loaded.mesh, loaded.mesh.points(), scalars, values.prominent_directions,

@@ -16,36 +16,33 @@ namespace {
 struct Curvature_options {
   std::string input;
   std::string output;
-  int rings = 2;
+  surface_mesh::Curvature_settings settings;  ///< the library's defaults, overridden by the options
   std::string radius;
-  int degree = 3;
   bool use_cgal_svd = false;
   Common_options common;
 };
 
-using Quantities = std::vector<Differential_quantities<surface_mesh::Kernel>>;
+using Quantities = std::vector<Jet_quantities>;
 
 /// returns the output columns: the input's own properties (unless recomputed here), then the quantities.
 io::Vertex_table make_table(const Quantities& quantities, const io::Vertex_table& input, int degree) {
   const std::size_t n = quantities.size();
   io::Vertex_table table;
-  std::vector<
-      std::pair<std::string, std::function<double(const Differential_quantities<surface_mesh::Kernel>&)>>>
-      fields = {
-          {"nx", [](const auto& q) { return q.normal.x(); }},
-          {"ny", [](const auto& q) { return q.normal.y(); }},
-          {"nz", [](const auto& q) { return q.normal.z(); }},
-          {"k1", [](const auto& q) { return q.k1; }},
-          {"k2", [](const auto& q) { return q.k2; }},
-          {"t1_x", [](const auto& q) { return q.t1.x(); }},
-          {"t1_y", [](const auto& q) { return q.t1.y(); }},
-          {"t1_z", [](const auto& q) { return q.t1.z(); }},
-          {"t2_x", [](const auto& q) { return q.t2.x(); }},
-          {"t2_y", [](const auto& q) { return q.t2.y(); }},
-          {"t2_z", [](const auto& q) { return q.t2.z(); }},
-          {"mean_curvature", [](const auto& q) { return (q.k1 + q.k2) / 2; }},
-          {"gaussian_curvature", [](const auto& q) { return q.k1 * q.k2; }},
-      };
+  std::vector<std::pair<std::string, std::function<double(const Jet_quantities&)>>> fields = {
+      {"nx", [](const auto& q) { return q.normal.x(); }},
+      {"ny", [](const auto& q) { return q.normal.y(); }},
+      {"nz", [](const auto& q) { return q.normal.z(); }},
+      {"k1", [](const auto& q) { return q.k1; }},
+      {"k2", [](const auto& q) { return q.k2; }},
+      {"t1_x", [](const auto& q) { return q.t1.x(); }},
+      {"t1_y", [](const auto& q) { return q.t1.y(); }},
+      {"t1_z", [](const auto& q) { return q.t1.z(); }},
+      {"t2_x", [](const auto& q) { return q.t2.x(); }},
+      {"t2_y", [](const auto& q) { return q.t2.y(); }},
+      {"t2_z", [](const auto& q) { return q.t2.z(); }},
+      {"mean_curvature", [](const auto& q) { return (q.k1 + q.k2) / 2; }},
+      {"gaussian_curvature", [](const auto& q) { return q.k1 * q.k2; }},
+  };
   if (degree >= 3)
     for (std::size_t k = 0; k < 4; ++k)
       fields.emplace_back("b" + std::to_string(k), [k](const auto& q) { return q.b[k]; });
@@ -70,11 +67,9 @@ int run_curvature(const Curvature_options& options) {
   const Thread_limit thread_limit(options.common.threads);
   Loaded_mesh loaded = load_mesh(options.input, messages);
 
-  surface_mesh::Curvature_settings settings;
-  settings.rings = options.rings;
+  surface_mesh::Curvature_settings settings = options.settings;
   if (!options.radius.empty()) settings.radius = parse_length(options.radius);
-  settings.degree = options.degree;
-  settings.use_cgal_svd = options.use_cgal_svd;
+  if (options.use_cgal_svd) settings.solver = Jet_solver::cgal_svd;
   settings.threads = options.common.threads;
   Differential_quantities_result result;
   Quantities quantities;
@@ -125,18 +120,18 @@ Command add_curvature_command(CLI::App& app) {
       ->add_option("-o,--output", options->output,
                    "output .ply with the quantities as float vertex properties")
       ->required();
-  auto* rings = command->add_option("--rings", options->rings, "k-ring neighbourhood")
+  auto* rings = command->add_option("--rings", options->settings.rings, "k-ring neighbourhood")
                     ->check(CLI::Range(1, 64))
-                    ->default_val(2);
+                    ->capture_default_str();
   command
       ->add_option(
           "--radius", options->radius,
           "neighbourhood radius instead of rings: a length, or a multiple of the median edge length (2.5l)")
       ->check(length_validator())
       ->excludes(rings);
-  command->add_option("--degree", options->degree, "degree of the fitted jet")
+  command->add_option("--degree", options->settings.degree, "degree of the fitted jet")
       ->check(CLI::Range(2, 4))
-      ->default_val(3);
+      ->capture_default_str();
   command->add_flag("--cgal-svd", options->use_cgal_svd,
                     "solve with CGAL's default Eigen_svd traits (slower)");
   add_common_options(*command, options->common);

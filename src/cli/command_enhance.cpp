@@ -173,15 +173,7 @@ int run_enhance(const Enhance_options& options) {
                    " iterations of the filter without its field term):");
     print_field_parameters(messages, settings.field, result.field);
     print_field_summary(messages, result.field);
-    if (!result.field.is_solved) {
-      std::ostringstream error;
-      error.precision(3);
-      error << options.input << ": the field solve failed (relative residual "
-            << result.field.field.relative_residual << " after " << result.field.field.iterations
-            << " iterations)";
-      if (settings.field.solver == Field_solver::conjugate_gradient) error << "; try --solver direct";
-      throw std::runtime_error(error.str());
-    }
+    check_field_solved(options.input, settings.field, result.field);
   }
   print_summary(messages, result);
 

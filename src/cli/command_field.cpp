@@ -23,14 +23,14 @@ int run_field(const Field_options& options) {
   check_output_path(options.output, options.input, {".ply"});
   const Messages messages(options.common.is_quiet);
   const Thread_limit thread_limit(options.common.threads);
-  const surface_mesh::Field_settings settings = resolve_field_settings(options.chain, options.common.threads);
+  const Field_settings settings = resolve_field_settings(options.chain, options.common.threads);
 
   const auto read_start = std::chrono::steady_clock::now();
   Loaded_mesh loaded = load_mesh(options.input, messages);
   const double read_seconds = seconds_since(read_start);
 
   const auto start = std::chrono::steady_clock::now();
-  const surface_mesh::Field_values values = run_field_chain(loaded.mesh, options.input, settings, messages);
+  const Field_values values = run_field_chain(loaded.mesh, options.input, settings, messages);
   const double seconds = seconds_since(start);
 
   const auto write_start = std::chrono::steady_clock::now();

@@ -92,7 +92,7 @@ int run_render(const Render_options& options) {
   if (options.has_field) {
     std::vector<surface_mesh::Kernel::Vector_3> directions = stored_directions(loaded.attributes, n);
     if (directions.empty())
-      directions = field_values().prominent_directions;
+      directions = surface_mesh::to_kernel_vectors(field_values().prominent_directions);
     else
       messages.print("field: the input's prominent_x, prominent_y, prominent_z");
     const auto glyphs =

@@ -85,8 +85,9 @@ Curve_lines extract_curve_lines(const io::Mesh& mesh, const surface_mesh::Field_
       r.differential_quantities.jet_degree < 3)
     throw Usage_error(type + " curves need jets of degree 3 or more (--degree)");
   const Curves_result result = extract_curves(
-      mesh, mesh.points(), kind, values.differential_quantities, values.relief_curvatures,
-      values.relief_strengths, lines.threshold, lines.polylines, std::size_t(options.minimal_segments));
+      mesh, mesh.points(), kind, surface_mesh::to_kernel_quantities(values.differential_quantities),
+      values.relief_curvatures, values.relief_strengths, lines.threshold, lines.polylines,
+      std::size_t(options.minimal_segments));
   std::vector<double> strengths;
   for (const auto& line : lines.polylines)
     strengths.insert(strengths.end(), line.strengths.begin(), line.strengths.end());

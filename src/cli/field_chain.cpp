@@ -53,7 +53,7 @@ std::string percent(std::size_t count, std::size_t total) {
 
 /// returns the output columns, exactly the documented properties of `prominent field`, in their order.
 
-io::Vertex_table make_field_table(const surface_mesh::Field_values& values) {
+io::Vertex_table make_field_table(const Field_values& values) {
   const std::size_t n = values.differential_quantities.size();
   io::Vertex_table table;
   auto add = [&](const std::string& name, const auto& value_of) {
@@ -61,8 +61,7 @@ io::Vertex_table make_field_table(const surface_mesh::Field_values& values) {
     for (std::size_t v = 0; v < n; ++v) column[v] = static_cast<float>(value_of(v));
     table.add(name, std::move(column));
   };
-  auto add_vector = [&](const std::string& prefix,
-                        const std::vector<surface_mesh::Kernel::Vector_3>& vectors) {
+  auto add_vector = [&](const std::string& prefix, const std::vector<Eigen::Vector3d>& vectors) {
     add(prefix + "x", [&](std::size_t v) { return vectors[v].x(); });
     add(prefix + "y", [&](std::size_t v) { return vectors[v].y(); });
     add(prefix + "z", [&](std::size_t v) { return vectors[v].z(); });
@@ -87,7 +86,7 @@ io::Vertex_table make_field_table(const surface_mesh::Field_values& values) {
 }
 
 /// prints the resolved parameters of the chain.
-void print_field_parameters(const Messages& messages, const surface_mesh::Field_settings& settings,
+void print_field_parameters(const Messages& messages, const Field_settings& settings,
                             const Prominent_field_result& result) {
   const double l = result.median_edge_length;
   std::ostringstream line;
@@ -114,12 +113,13 @@ void print_field_parameters(const Messages& messages, const surface_mesh::Field_
   }
   messages.print("  and step strength above " + describe_length(settings.strength_threshold, l));
   line.str("");
-  line << "field: " << name_of(representation_names, settings.representation)
-       << (settings.representation == Field_representation::line ? " field (doubled angle)"
-                                                                 : " field (single angle)")
-       << ", solver " << name_of(solver_names, settings.solver) << ", ";
-  if (settings.constraint_weight > 0)
-    line << "soft constraints, weight " << settings.constraint_weight;
+  const Smooth_field_settings& smooth = settings.smooth;
+  line << "field: " << name_of(representation_names, smooth.representation)
+       << (smooth.representation == Field_representation::line ? " field (doubled angle)"
+                                                               : " field (single angle)")
+       << ", solver " << name_of(solver_names, smooth.solver) << ", ";
+  if (smooth.constraint_weight > 0)
+    line << "soft constraints, weight " << smooth.constraint_weight;
   else
     line << "hard constraints";
   messages.print(line.str());
@@ -161,10 +161,10 @@ void print_field_summary(const Messages& messages, const Prominent_field_result&
 }
 
 void add_field_chain_options(CLI::App& command, Field_chain_options& options) {
-  command.add_option("--rings", options.settings.rings, "k-ring neighbourhood of the jet fit")
+  command.add_option("--rings", options.settings.jets.rings, "k-ring neighbourhood of the jet fit")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  command.add_option("--degree", options.settings.degree, "degree of the fitted jet")
+  command.add_option("--degree", options.settings.jets.degree, "degree of the fitted jet")
       ->check(CLI::Range(2, 4))
       ->capture_default_str();
   command
@@ -201,7 +201,7 @@ void add_field_chain_options(CLI::App& command, Field_chain_options& options) {
       ->check(finite_number_in(0, unbounded))
       ->capture_default_str();
   command
-      .add_option("--constraint-weight", options.settings.constraint_weight,
+      .add_option("--constraint-weight", options.settings.smooth.constraint_weight,
                   "0: features keep their direction exactly; > 0: soft constraints of this weight")
       ->check(finite_number_in(0, unbounded))
       ->capture_default_str();
@@ -209,34 +209,33 @@ void add_field_chain_options(CLI::App& command, Field_chain_options& options) {
       .add_option("--representation", options.representation,
                   "line: doubled-angle line field; vector: the paper's single-angle field")
       ->check(CLI::IsMember(representation_names))
-      ->default_str(name_of(representation_names, options.settings.representation));
+      ->default_str(name_of(representation_names, options.settings.smooth.representation));
   command
       .add_option("--solver", options.solver,
                   "cg: multigrid-preconditioned conjugate gradient; direct: sparse LDLT factorisation")
       ->check(CLI::IsMember(solver_names))
-      ->default_str(name_of(solver_names, options.settings.solver));
+      ->default_str(name_of(solver_names, options.settings.smooth.solver));
 }
 
-surface_mesh::Field_settings resolve_field_settings(const Field_chain_options& options, int threads) {
-  surface_mesh::Field_settings settings = options.settings;
+Field_settings resolve_field_settings(const Field_chain_options& options, int threads) {
+  Field_settings settings = options.settings;
   if (!options.base_scale.empty()) settings.base_scale = parse_length(options.base_scale);
   if (!options.fit_radius.empty()) settings.fit_radius = parse_length(options.fit_radius);
   if (!options.strength_threshold.empty())
     settings.strength_threshold = parse_length(options.strength_threshold);
   if (!options.representation.empty())
-    settings.representation = representation_names.at(options.representation);
-  if (!options.solver.empty()) settings.solver = solver_names.at(options.solver);
+    settings.smooth.representation = representation_names.at(options.representation);
+  if (!options.solver.empty()) settings.smooth.solver = solver_names.at(options.solver);
   settings.threads = threads;
   return settings;
 }
 
-surface_mesh::Field_values run_field_chain(const io::Mesh& mesh, const std::string& input,
-                                           const surface_mesh::Field_settings& settings,
-                                           const Messages& messages) {
-  surface_mesh::Field_values values;
+Field_values run_field_chain(const io::Mesh& mesh, const std::string& input, const Field_settings& settings,
+                             const Messages& messages) {
+  Field_values values;
   {
     Progress progress("field", messages.shows_progress());
-    surface_mesh::Field_settings with_progress = settings;
+    Field_settings with_progress = settings;
     with_progress.progress = [&progress](double fraction) { progress.update(fraction); };
     values = surface_mesh::compute_field(mesh, with_progress);
   }
@@ -246,15 +245,19 @@ surface_mesh::Field_values run_field_chain(const io::Mesh& mesh, const std::stri
                              " values for " + std::to_string(mesh.number_of_vertices()) + " vertices");
   print_field_parameters(messages, settings, result);
   print_field_summary(messages, result);
-  if (!result.is_solved) {
-    std::ostringstream error;
-    error.precision(3);
-    error << input << ": the field solve failed (relative residual " << result.field.relative_residual
-          << " after " << result.field.iterations << " iterations)";
-    if (settings.solver == Field_solver::conjugate_gradient) error << "; try --solver direct";
-    throw std::runtime_error(error.str());
-  }
+  check_field_solved(input, settings, result);
   return values;
+}
+
+void check_field_solved(const std::string& input, const Field_settings& settings,
+                        const Prominent_field_result& result) {
+  if (result.is_solved) return;
+  std::ostringstream error;
+  error.precision(3);
+  error << input << ": the field solve failed (relative residual " << result.field.relative_residual
+        << " after " << result.field.iterations << " iterations)";
+  if (settings.smooth.solver == Field_solver::conjugate_gradient) error << "; try --solver direct";
+  throw std::runtime_error(error.str());
 }
 
 }  // namespace prominent::cli

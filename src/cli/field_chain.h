@@ -18,7 +18,7 @@ namespace prominent::cli {
 /// The field chain's options as given on the command line; lengths and names are resolved by
 /// `resolve_field_settings`.
 struct Field_chain_options {
-  surface_mesh::Field_settings settings;  ///< the library's defaults, overridden by the options
+  Field_settings settings;  ///< the library's defaults, overridden by the options
   std::string base_scale, fit_radius, strength_threshold;
   std::string representation, solver;
 };
@@ -27,19 +27,22 @@ struct Field_chain_options {
 void add_field_chain_options(CLI::App& command, Field_chain_options& options);
 
 /// returns the settings of `options` with `threads`; throws `Usage_error` for a bad length.
-surface_mesh::Field_settings resolve_field_settings(const Field_chain_options& options, int threads);
+Field_settings resolve_field_settings(const Field_chain_options& options, int threads);
 
 /// runs the chain on `mesh` (read from `input`), printing its parameters, what it did and a progress
 /// indicator; throws `std::runtime_error` when the solve failed.
-surface_mesh::Field_values run_field_chain(const io::Mesh& mesh, const std::string& input,
-                                           const surface_mesh::Field_settings& settings,
-                                           const Messages& messages);
+Field_values run_field_chain(const io::Mesh& mesh, const std::string& input, const Field_settings& settings,
+                             const Messages& messages);
+
+/// throws `std::runtime_error` with the message of a failed field solve of `input`, if it failed.
+void check_field_solved(const std::string& input, const Field_settings& settings,
+                        const Prominent_field_result& result);
 
 /// returns the columns `prominent field` writes, in their documented order.
-io::Vertex_table make_field_table(const surface_mesh::Field_values& values);
+io::Vertex_table make_field_table(const Field_values& values);
 
 /// prints the resolved parameters of the chain.
-void print_field_parameters(const Messages& messages, const surface_mesh::Field_settings& settings,
+void print_field_parameters(const Messages& messages, const Field_settings& settings,
                             const Prominent_field_result& result);
 /// prints what the chain did: the branches of Eq. 2 and Eq. 4, the solve, and what went wrong where.
 void print_field_summary(const Messages& messages, const Prominent_field_result& result);

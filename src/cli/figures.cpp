@@ -52,8 +52,12 @@ std::string scalar_column_name(Curvature_scalar kind) {
 
 std::vector<double> curvature_scalars(const surface_mesh::Field_values& values, Curvature_scalar kind) {
   std::vector<double> scalars(values.differential_quantities.size());
-  for (std::size_t v = 0; v < scalars.size(); ++v)
-    scalars[v] = curvature_scalar(values.differential_quantities[v], kind, values.prominent_directions[v]);
+  for (std::size_t v = 0; v < scalars.size(); ++v) {
+    const Eigen::Vector3d& s = values.prominent_directions[v];
+    scalars[v] =
+        curvature_scalar(to_differential_quantities<surface_mesh::Kernel>(values.differential_quantities[v]),
+                         kind, surface_mesh::Kernel::Vector_3(s.x(), s.y(), s.z()));
+  }
   return scalars;
 }
 

@@ -26,17 +26,17 @@ Enhancement_result enhance(Mesh& mesh, const Enhance_settings& settings) {
   CGAL_precondition(settings.is_constrained.empty() ||
                     settings.is_constrained.size() == mesh.number_of_vertices());
   const Field_settings& field = settings.field;
-  const auto np = parameters::neighborhood_rings(field.rings)
-                      .jet_degree(field.degree)
+  const auto np = parameters::neighborhood_rings(field.jets.rings)
+                      .jet_degree(field.jets.degree)
                       .base_scale(field.base_scale)
                       .fit_radius(field.fit_radius)
                       .curvature_threshold(field.curvature_threshold)
                       .residual_threshold(field.residual_threshold)
                       .strength_threshold(field.strength_threshold)
                       .literal_edge_threshold(field.literal_edge_threshold)
-                      .constraint_weight(field.constraint_weight)
-                      .field_representation(field.representation)
-                      .field_solver(field.solver)
+                      .constraint_weight(field.smooth.constraint_weight)
+                      .field_representation(field.smooth.representation)
+                      .field_solver(field.smooth.solver)
                       .filter_kind(settings.filter)
                       .filter_scale(settings.filter_scale)
                       .inflation_factor(settings.inflation_factor)

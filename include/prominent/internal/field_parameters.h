@@ -7,6 +7,8 @@
 // forwards them to the chain). Each default is the settings struct's own member initialiser.
 
 #include <prominent/core/prominent_field.h>
+#include <prominent/internal/mesh_copy.h>
+#include <prominent/internal/named_parameter_tools.h>
 #include <prominent/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -113,6 +115,27 @@ Field_settings field_settings_from(const NamedParameters& np) {
                                                      settings.literal_edge_threshold);
   settings.smooth = smooth_field_settings_from(np, settings.smooth);
   return settings;
+}
+
+/// writes `values` to the output map given under `Tag` in `np`, if any (scalars or vectors).
+template <typename Tag, typename NamedParameters, typename TriangleMesh, typename Value>
+void write_if_given(const NamedParameters& np, const Mesh_copy<TriangleMesh>& copy,
+                    const std::vector<Value>& values) {
+  if constexpr (has_parameter<NamedParameters, Tag>()) {
+    if constexpr (std::is_same_v<Value, Eigen::Vector3d>)
+      write_vectors(copy, values, parameters::get_parameter(np, Tag{}));
+    else
+      write_scalars(copy, values, parameters::get_parameter(np, Tag{}));
+  }
+}
+
+/// returns the vectors of the input map given under `Tag` in `np`, or none when it is not given.
+template <typename Tag, typename NamedParameters, typename TriangleMesh>
+std::vector<Eigen::Vector3d> read_if_given(const NamedParameters& np, const Mesh_copy<TriangleMesh>& copy) {
+  if constexpr (has_parameter<NamedParameters, Tag>())
+    return read_vectors(copy, parameters::get_parameter(np, Tag{}));
+  else
+    return {};
 }
 
 }  // namespace internal

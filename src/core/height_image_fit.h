@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_HEIGHT_IMAGE_FIT_H
-#define PROMINENT_INTERNAL_HEIGHT_IMAGE_FIT_H
+#ifndef PROMINENT_SRC_CORE_HEIGHT_IMAGE_FIT_H
+#define PROMINENT_SRC_CORE_HEIGHT_IMAGE_FIT_H
 
 // The local height image of METHOD.md §2: the bivariate cubic
 //   I(x,y) = c0 + g1 x + g2 y + (A x^2 + 2B xy + C y^2)/2 + (a x^3 + 3b x^2 y + 3c x y^2 + d y^3)/6
@@ -149,4 +149,4 @@ inline double normal_curvature(const Height_image& image, double phi) {
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_HEIGHT_IMAGE_FIT_H
+#endif  // PROMINENT_SRC_CORE_HEIGHT_IMAGE_FIT_H

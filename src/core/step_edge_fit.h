@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_STEP_EDGE_FIT_H
-#define PROMINENT_INTERNAL_STEP_EDGE_FIT_H
+#ifndef PROMINENT_SRC_CORE_STEP_EDGE_FIT_H
+#define PROMINENT_SRC_CORE_STEP_EDGE_FIT_H
 
 // The best step edge of a height image (METHOD.md §3; the relief direction of Kolomenkin et al., IJCV
 // 2011, §3, after their CVPR 2009 relief edges): a step edge varies only across the edge, so for a
@@ -23,7 +23,7 @@
 // the residual can only be compared with what a constant leaves unexplained (a paraboloid gives 2/3
 // against the variance but a misleading 1/6 against E_tot).
 
-#include <prominent/internal/height_image_fit.h>
+#include "core/height_image_fit.h"
 
 #include <algorithm>
 #include <array>
@@ -279,4 +279,4 @@ inline Step_edge_fit fit_step_edge(const Height_image& image, double R) {
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_STEP_EDGE_FIT_H
+#endif  // PROMINENT_SRC_CORE_STEP_EDGE_FIT_H

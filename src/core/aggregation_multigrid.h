@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_AGGREGATION_MULTIGRID_H
-#define PROMINENT_INTERNAL_AGGREGATION_MULTIGRID_H
+#ifndef PROMINENT_SRC_CORE_AGGREGATION_MULTIGRID_H
+#define PROMINENT_SRC_CORE_AGGREGATION_MULTIGRID_H
 
 // Smoothed-aggregation algebraic multigrid (Vanek, Mandel and Brezina, Computing 56, 1996) as a
 // preconditioner of Eigen's iterative solvers, for Hermitian positive (semi-)definite sparse matrices,
@@ -531,4 +531,4 @@ class Aggregation_multigrid {
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_AGGREGATION_MULTIGRID_H
+#endif  // PROMINENT_SRC_CORE_AGGREGATION_MULTIGRID_H

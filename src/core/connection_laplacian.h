@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_CONNECTION_LAPLACIAN_H
-#define PROMINENT_INTERNAL_CONNECTION_LAPLACIAN_H
+#ifndef PROMINENT_SRC_CORE_CONNECTION_LAPLACIAN_H
+#define PROMINENT_SRC_CORE_CONNECTION_LAPLACIAN_H
 
 // Cotangent weights (paper Eq. 5, Meyer et al. 2002) and the discrete Levi-Civita connection between
 // neighbouring tangent frames (paper Fig. 6): the frame of a neighbour j is rotated onto p's tangent
@@ -8,9 +8,9 @@
 // frame. A tangent vector of angle phi in j's frame has angle phi + theta_pj in p's frame, and
 // theta_jp = -theta_pj up to rounding.
 
-#include <prominent/internal/flat_mesh.h>
+#include <prominent/core/array_mesh.h>
 #include <prominent/internal/parallel.h>
-#include <prominent/internal/tangent_frame.h>
+#include "core/tangent_frame.h"
 
 #include <cmath>
 #include <cstdint>
@@ -29,8 +29,7 @@ struct Connection {
 };
 
 /// returns the CSR position of neighbour `j` in the row of `i`, or `npos`.
-template <typename FlatMesh>
-std::size_t neighbor_position(const FlatMesh& flat, Index i, Index j) {
+inline std::size_t neighbor_position(const Array_mesh& flat, Index i, Index j) {
   for (Index k = flat.neighbor_offsets[i]; k < flat.neighbor_offsets[i + 1]; ++k)
     if (flat.neighbors[k] == j) return k;
   return std::size_t(-1);
@@ -39,9 +38,8 @@ std::size_t neighbor_position(const FlatMesh& flat, Index i, Index j) {
 /// computes cotangent weights and connection angles for the frames (`u[i]`, `normals[i]`), one row of
 /// the CSR adjacency at a time, in parallel: row p sums, over the triangles around p, the cotangent of
 /// the corner facing each edge (p, q), in triangle order, so results do not depend on the thread count.
-template <typename FlatMesh>
-Connection make_connection(const FlatMesh& flat, const std::vector<Eigen::Vector3d>& normals,
-                           const std::vector<Eigen::Vector3d>& u) {
+inline Connection make_connection(const Array_mesh& flat, const std::vector<Eigen::Vector3d>& normals,
+                                  const std::vector<Eigen::Vector3d>& u) {
   Connection connection;
   connection.weights.assign(flat.neighbors.size(), 0.);
   connection.angles.assign(flat.neighbors.size(), 0.);
@@ -80,4 +78,4 @@ Connection make_connection(const FlatMesh& flat, const std::vector<Eigen::Vector
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_CONNECTION_LAPLACIAN_H
+#endif  // PROMINENT_SRC_CORE_CONNECTION_LAPLACIAN_H

@@ -1,7 +1,4 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_DIFFERENTIAL_QUANTITIES_ESTIMATOR_H
-#define PROMINENT_INTERNAL_DIFFERENTIAL_QUANTITIES_ESTIMATOR_H
-
 // Per-vertex jet fitting (METHOD.md §1) with CGAL::Monge_via_jet_fitting, and the conversion of CGAL's
 // Monge form to prominent's conventions (METHOD.md §0): CGAL orders the principal curvatures by signed
 // value and counts them positive when the surface bends towards the Monge normal; prominent orders them
@@ -9,20 +6,17 @@
 // with the mesh's area-weighted normal.
 
 #include <prominent/Normal_equations_svd_traits.h>
-#include <prominent/differential_quantities.h>
-#include <prominent/internal/mesh_arrays.h>
-#include <prominent/internal/mesh_scale.h>
+#include <prominent/core/differential_quantities.h>
+#include <prominent/internal/flat_mesh.h>
 #include <prominent/internal/parallel.h>
-#include <prominent/internal/tangent_frame.h>
-#include <prominent/length.h>
 
-#include <prominent/internal/jet_fitting.h>
+#include "core/jet_fitting.h"
+#include "core/tangent_frame.h"
 
+#include <CGAL/Eigen_svd.h>
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/boost/graph/properties.h>
 
 #include <cmath>
-#include <functional>
 #include <vector>
 
 namespace prominent::internal {
@@ -33,37 +27,25 @@ constexpr double radius_widening_factor = 1.5;
 /// fits with a condition number above this are counted as ill-conditioned.
 constexpr double ill_conditioned_threshold = 1e12;
 
-struct Differential_quantities_settings {
-  int rings = 2;
-  Length radius{};
-  int degree = 3;
-  int threads = 0;
-  std::function<void(double)> progress;
-};
-
-/// The per-vertex fit in double precision, returned in prominent's conventions.
+/// The per-vertex fit, in prominent's conventions, and how it went.
 struct Local_fit {
-  Eigen::Vector3d normal, t1, t2;
-  double k1 = 0, k2 = 0;
-  std::array<double, 4> b{};
-  bool is_fallback = false;
+  Jet_quantities quantities;
   bool is_widened = false;
   bool is_ill_conditioned = false;
 };
 
-template <typename TriangleMesh, typename GeomTraits, typename SvdTraits>
+template <typename SvdTraits>
 class Differential_quantities_estimator {
   using Local_kernel = CGAL::Simple_cartesian<double>;
   using Local_point = Local_kernel::Point_3;
 
  public:
-  Differential_quantities_estimator(std::shared_ptr<const Mesh_arrays<TriangleMesh>> arrays,
-                                    const Differential_quantities_settings& settings)
-      : settings_(settings), arrays_(std::move(arrays)), flat_(arrays_->flat) {
+  Differential_quantities_estimator(const Array_mesh& mesh, const Differential_quantities_settings& settings)
+      : settings_(settings), flat_(mesh) {
     CGAL_precondition(settings.degree >= 2 && settings.degree <= 4);
     CGAL_precondition(settings.rings >= 1 || settings.radius.value > 0);
     result_.number_of_vertices = flat_.size();
-    result_.median_edge_length = arrays_->median_edge_length;
+    result_.median_edge_length = mesh.median_edge_length;
     result_.jet_degree = settings.degree;
     if (settings.radius.value > 0)
       result_.neighborhood_radius = settings.radius.resolve(result_.median_edge_length);
@@ -71,27 +53,17 @@ class Differential_quantities_estimator {
       result_.neighborhood_rings = settings.rings;
   }
 
-  /// fits every vertex and writes the results through `dq_map`.
-  template <typename VertexDQMap>
-  Differential_quantities_result run(VertexDQMap dq_map) {
+  /// fits every vertex into `out`.
+  Differential_quantities_result run(std::vector<Jet_quantities>& out) {
     std::vector<Local_fit> fits(flat_.size());
     Thread_local<Scratch> scratch([this] { return Scratch(flat_.size()); });
     parallel_for_each_index(flat_.size(), settings_.threads, settings_.progress,
                             [&](std::size_t i) { fits[i] = fit_vertex(Index(i), scratch.local()); });
-    using Vector_3 = typename GeomTraits::Vector_3;
-    auto to_vector = [](const Eigen::Vector3d& v) { return Vector_3(v.x(), v.y(), v.z()); };
+    out.resize(fits.size());
     for (std::size_t i = 0; i < fits.size(); ++i) {
       const Local_fit& fit = fits[i];
-      Differential_quantities<GeomTraits> dq;
-      dq.normal = to_vector(fit.normal);
-      dq.t1 = to_vector(fit.t1);
-      dq.t2 = to_vector(fit.t2);
-      dq.k1 = fit.k1;
-      dq.k2 = fit.k2;
-      for (int k = 0; k < 4; ++k) dq.b[k] = fit.b[k];
-      dq.is_fallback = fit.is_fallback;
-      put(dq_map, flat_.vertices[i], dq);
-      result_.number_of_fallbacks += fit.is_fallback;
+      out[i] = fit.quantities;
+      result_.number_of_fallbacks += fit.quantities.is_fallback;
       result_.number_of_widened += fit.is_widened;
       result_.number_of_ill_conditioned += fit.is_ill_conditioned;
     }
@@ -150,34 +122,45 @@ class Differential_quantities_estimator {
     std::array<double, 4> cubic{};
     if (monge_degree >= 3)
       for (int k = 0; k < 4; ++k) cubic[k] = -form.third_order_coefficients(k);
-    fit.normal = to_eigen(form.normal_direction());
+    Jet_quantities& q = fit.quantities;
+    q.normal = to_eigen(form.normal_direction());
     if (std::abs(kappa1) >= std::abs(kappa2)) {
-      fit.t1 = d1, fit.t2 = d2, fit.k1 = kappa1, fit.k2 = kappa2, fit.b = cubic;
+      q.t1 = d1, q.t2 = d2, q.k1 = kappa1, q.k2 = kappa2, q.b = cubic;
     } else {
       // new frame (x, y) = (Y, -X) of the Monge frame (X, Y): t1 = d2, t2 = normal x d2 = -d1
-      fit.t1 = d2, fit.t2 = -d1, fit.k1 = kappa2, fit.k2 = kappa1;
-      fit.b = {cubic[3], -cubic[2], cubic[1], -cubic[0]};
+      q.t1 = d2, q.t2 = -d1, q.k1 = kappa2, q.k2 = kappa1;
+      q.b = {cubic[3], -cubic[2], cubic[1], -cubic[0]};
     }
-    const bool finite = fit.normal.allFinite() && fit.t1.allFinite() && fit.t2.allFinite() &&
-                        std::isfinite(fit.k1) && std::isfinite(fit.k2);
+    const bool finite = q.normal.allFinite() && q.t1.allFinite() && q.t2.allFinite() && std::isfinite(q.k1) &&
+                        std::isfinite(q.k2);
     return finite ? fit : fallback(mesh_normal);
   }
 
   static Local_fit fallback(const Eigen::Vector3d& mesh_normal) {
     Local_fit fit;
-    fit.is_fallback = true;
-    fit.normal = mesh_normal.squaredNorm() > 0 ? mesh_normal : Eigen::Vector3d::UnitZ();
-    fit.t1 = any_orthogonal(fit.normal);
-    fit.t2 = fit.normal.cross(fit.t1);
+    Jet_quantities& q = fit.quantities;
+    q.is_fallback = true;
+    q.normal = mesh_normal.squaredNorm() > 0 ? mesh_normal : Eigen::Vector3d::UnitZ();
+    q.t1 = any_orthogonal(q.normal);
+    q.t2 = q.normal.cross(q.t1);
     return fit;
   }
 
   Differential_quantities_settings settings_;
-  std::shared_ptr<const Mesh_arrays<TriangleMesh>> arrays_;
-  const Flat_mesh<TriangleMesh>& flat_;
+  const Array_mesh& flat_;
   Differential_quantities_result result_;
 };
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_DIFFERENTIAL_QUANTITIES_ESTIMATOR_H
+namespace prominent::core {
+
+Differential_quantities_result estimate_differential_quantities(
+    const Array_mesh& mesh, const Differential_quantities_settings& settings,
+    std::vector<Jet_quantities>& out) {
+  if (settings.solver == Jet_solver::cgal_svd)
+    return internal::Differential_quantities_estimator<CGAL::Eigen_svd>(mesh, settings).run(out);
+  return internal::Differential_quantities_estimator<Normal_equations_svd_traits>(mesh, settings).run(out);
+}
+
+}  // namespace prominent::core

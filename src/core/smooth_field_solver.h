@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_SMOOTH_FIELD_SOLVER_H
-#define PROMINENT_INTERNAL_SMOOTH_FIELD_SOLVER_H
+#ifndef PROMINENT_SRC_CORE_SMOOTH_FIELD_SOLVER_H
+#define PROMINENT_SRC_CORE_SMOOTH_FIELD_SOLVER_H
 
 // The smoothest tangent field equal to given directions on constrained vertices (paper Eq. 3, 5, 6 with
 // the corrections of METHOD.md §5): one complex unknown per vertex, z_p = e^{i m phi_p} with m = 2 for a
@@ -11,14 +11,13 @@
 // lambda sum_p beta_p |z_p - e^{i m psi_p}|^2 d_p with d_p the vertex's total weight. A connected component
 // without any constraint gets a tiny pull towards the given directions instead of a singular system.
 
+#include <prominent/core/array_mesh.h>
 #include <prominent/core/smooth_field.h>
-#include <prominent/internal/aggregation_multigrid.h>
-#include <prominent/internal/connection_laplacian.h>
-#include <prominent/internal/flat_mesh.h>
 #include <prominent/internal/parallel.h>
+#include "core/aggregation_multigrid.h"
+#include "core/connection_laplacian.h"
 
 #include <CGAL/Eigen_solver_traits.h>
-#include <CGAL/Named_function_parameters.h>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
@@ -26,7 +25,6 @@
 #include <cmath>
 #include <complex>
 #include <deque>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -46,45 +44,15 @@ constexpr double unconstrained_pull = 1e-3;
 /// below this fraction of the typical magnitude, a solved z carries no reliable direction.
 constexpr double vanishing_magnitude = 1e-9;
 
-
 /// Input per vertex: unit normal, tangent direction r (any length; zero means none), and beta in [0, 1].
 struct Field_input {
   std::vector<Eigen::Vector3d> normals, directions;
   std::vector<double> betas;
 };
 
-/// returns the double-precision copy of a vector-valued property map value.
-template <typename Vector>
-Eigen::Vector3d to_eigen_vector(const Vector& v) {
-  return Eigen::Vector3d(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
-}
-
-/// reads the solver input through the maps; `normal_map` may be `Param_not_found` (area-weighted normals).
-template <typename FlatMesh, typename DirectionMap, typename BetaMap, typename NormalMap>
-Field_input make_field_input(const FlatMesh& flat, DirectionMap direction_map, BetaMap beta_map,
-                             NormalMap normal_map) {
-  Field_input input;
-  const std::size_t n = flat.size();
-  input.normals.resize(n);
-  input.directions.resize(n);
-  input.betas.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto v = flat.vertices[i];
-    if constexpr (std::is_same_v<NormalMap, CGAL::internal_np::Param_not_found>)
-      input.normals[i] = area_weighted_vertex_normal(flat, Index(i));
-    else
-      input.normals[i] = to_eigen_vector(get(normal_map, v)).normalized();
-    if (!(input.normals[i].squaredNorm() > 0.5)) input.normals[i] = Eigen::Vector3d::UnitZ();
-    input.directions[i] = to_eigen_vector(get(direction_map, v));
-    input.betas[i] = CGAL::to_double(get(beta_map, v));
-  }
-  return input;
-}
-
-template <typename FlatMesh>
 class Smooth_field_solver {
  public:
-  Smooth_field_solver(const FlatMesh& flat, const Field_input& input, const Smooth_field_settings& settings)
+  Smooth_field_solver(const Array_mesh& flat, const Field_input& input, const Smooth_field_settings& settings)
       : flat_(flat),
         input_(input),
         settings_(settings),
@@ -319,7 +287,7 @@ class Smooth_field_solver {
     return guess;
   }
 
-  const FlatMesh& flat_;
+  const Array_mesh& flat_;
   const Field_input& input_;
   Smooth_field_settings settings_;
   int m_;
@@ -331,4 +299,4 @@ class Smooth_field_solver {
 }  // namespace internal
 }  // namespace prominent
 
-#endif  // PROMINENT_INTERNAL_SMOOTH_FIELD_SOLVER_H
+#endif  // PROMINENT_SRC_CORE_SMOOTH_FIELD_SOLVER_H

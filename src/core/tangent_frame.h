@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_TANGENT_FRAME_H
-#define PROMINENT_INTERNAL_TANGENT_FRAME_H
+#ifndef PROMINENT_SRC_CORE_TANGENT_FRAME_H
+#define PROMINENT_SRC_CORE_TANGENT_FRAME_H
 
 // Tangent frames (u, normal x u) and the minimal rotation between tangent planes.
 
@@ -30,4 +30,4 @@ inline Eigen::Vector3d transport(const Eigen::Vector3d& vector, const Eigen::Vec
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_TANGENT_FRAME_H
+#endif  // PROMINENT_SRC_CORE_TANGENT_FRAME_H

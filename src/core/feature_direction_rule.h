@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_FEATURE_DIRECTION_RULE_H
-#define PROMINENT_INTERNAL_FEATURE_DIRECTION_RULE_H
+#ifndef PROMINENT_SRC_CORE_FEATURE_DIRECTION_RULE_H
+#define PROMINENT_SRC_CORE_FEATURE_DIRECTION_RULE_H
 
 // The prominent direction on features (paper Eq. 2-4, METHOD.md §4): r = alpha g + (1 - alpha) t1 with
 // t1 flipped towards g, alpha from the principal curvature ratio k = k1 / k2 and beta, the confidence that
@@ -81,4 +81,4 @@ inline Feature_direction apply_feature_rule(const Feature_rule& rule, double k1,
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_FEATURE_DIRECTION_RULE_H
+#endif  // PROMINENT_SRC_CORE_FEATURE_DIRECTION_RULE_H

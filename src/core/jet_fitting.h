@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_JET_FITTING_H
-#define PROMINENT_INTERNAL_JET_FITTING_H
+#ifndef PROMINENT_SRC_CORE_JET_FITTING_H
+#define PROMINENT_SRC_CORE_JET_FITTING_H
 
 // CGAL's jet fitting (CGAL::Monge_via_jet_fitting) with a leaner filling of its least-squares matrix.
 // The fit runs CGAL's own steps in CGAL's order (PCA frame, preconditioned Vandermonde matrix, SvdTraits
@@ -87,4 +87,4 @@ class Jet_fitting : public CGAL::Monge_via_jet_fitting<CGAL::Simple_cartesian<do
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_JET_FITTING_H
+#endif  // PROMINENT_SRC_CORE_JET_FITTING_H

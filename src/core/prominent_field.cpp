@@ -1,0 +1,115 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#include <prominent/core/prominent_field.h>
+
+#include "core/feature_direction_rule.h"
+
+#include <chrono>
+
+namespace prominent::core {
+
+namespace {
+
+/// Times the stages of the chain and turns the progress of its first three (jets, base normals, relief
+/// directions), each from 0 to 1, into one progress of the whole chain; the feature rule and the solve do
+/// not report.
+class Stage_clock {
+ public:
+  Stage_clock(const std::function<void(double)>& progress,
+              std::vector<std::pair<std::string, double>>& seconds)
+      : progress_(progress), seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+
+  /// returns the progress callback of the reporting stage `stage` (empty when the chain has none).
+  std::function<void(double)> progress_of(int stage) const {
+    if (!progress_) return {};
+    return [this, stage](double fraction) { progress_((stage + fraction) / reporting_stages); };
+  }
+
+  /// ends the stage `name`, which started when the previous one ended.
+  void lap(const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    seconds_.emplace_back(name, std::chrono::duration<double>(now - start_).count());
+    start_ = now;
+  }
+
+ private:
+  static constexpr double reporting_stages = 3;
+  const std::function<void(double)>& progress_;
+  std::vector<std::pair<std::string, double>>& seconds_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// returns `settings` with the chain's threads and progress.
+template <typename Settings>
+Settings with_execution(Settings settings, int threads, std::function<void(double)> progress) {
+  settings.threads = threads;
+  settings.progress = std::move(progress);
+  return settings;
+}
+
+}  // namespace
+
+Field_values compute_prominent_field(const Array_mesh& mesh, const Field_settings& settings) {
+  const std::size_t n = mesh.size();
+  Field_values values;
+  Prominent_field_result& result = values.result;
+  result.number_of_vertices = n;
+  Stage_clock clock(settings.progress, values.stage_seconds);
+
+  result.differential_quantities = estimate_differential_quantities(
+      mesh, with_execution(settings.jets, settings.threads, clock.progress_of(0)),
+      values.differential_quantities);
+  result.median_edge_length = result.differential_quantities.median_edge_length;
+  clock.lap("jets");
+
+  Base_normals_settings base;
+  base.base_scale = settings.base_scale;
+  result.base_normals = compute_base_normals(
+      mesh, with_execution(base, settings.threads, clock.progress_of(1)), values.base_normals);
+  clock.lap("base normals");
+
+  std::vector<Eigen::Vector3d> normals(n);
+  for (std::size_t i = 0; i < n; ++i) normals[i] = values.differential_quantities[i].normal;
+  Relief_directions_settings relief;
+  relief.fit_radius = settings.fit_radius;
+  result.relief_directions = compute_relief_directions(
+      mesh, normals, values.base_normals, with_execution(relief, settings.threads, clock.progress_of(2)),
+      values.relief_directions, values.relief_residuals, values.relief_strengths, values.relief_curvatures);
+  clock.lap("relief directions");
+
+  const double l = result.median_edge_length;
+  internal::Feature_rule rule;
+  rule.curvature_threshold = settings.curvature_threshold / l;
+  rule.residual_threshold = settings.residual_threshold;
+  rule.strength_threshold = settings.strength_threshold.resolve(l);
+  rule.literal_residual = settings.literal_edge_threshold > 0;
+  rule.literal_residual_threshold = settings.literal_edge_threshold / l;
+  result.curvature_threshold = rule.curvature_threshold;
+  result.strength_threshold = rule.strength_threshold;
+  result.residual_threshold = rule.residual_threshold;
+  values.alphas.resize(n);
+  values.betas.resize(n);
+  values.feature_directions.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Jet_quantities& q = values.differential_quantities[i];
+    const internal::Feature_direction feature =
+        internal::apply_feature_rule(rule, q.k1, q.k2, q.t1, values.relief_directions[i],
+                                     values.relief_residuals[i], values.relief_strengths[i]);
+    ++result.alpha_branches[std::size_t(feature.alpha_branch)];
+    ++result.beta_branches[std::size_t(feature.beta_branch)];
+    values.alphas[i] = feature.alpha;
+    values.betas[i] = feature.beta;
+    values.feature_directions[i] = feature.direction;
+  }
+
+  result.field = compute_smooth_field(mesh, normals, values.feature_directions, values.betas, settings.smooth,
+                                      values.prominent_directions);
+  result.is_solved = result.field.is_solved;
+  values.prominent_curvatures.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    values.prominent_curvatures[i] =
+        normal_curvature(values.differential_quantities[i], values.prominent_directions[i]);
+  clock.lap("features and field solve");
+  return values;
+}
+
+}  // namespace prominent::core
