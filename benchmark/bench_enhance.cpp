@@ -3,7 +3,6 @@
 // `enhance_relief` at its defaults (field on the pre-smoothed copy, bilateral filter, flow, safety check),
 // next to Fleishman's filter with the same number of filter iterations (with and without the safety check).
 #include <prominent/enhance_relief.h>
-#include <prominent/prominent_bilateral_filter.h>
 
 #include "relief_mesh.h"
 
@@ -60,12 +59,12 @@ void fleishman_filter(benchmark::State& state) {
     state.PauseTiming();
     Mesh mesh = input;
     state.ResumeTiming();
-    auto result = prominent::prominent_bilateral_filter(
+    auto result = prominent::enhance_relief(
         mesh, prominent::parameters::filter_kind(prominent::Bilateral_filter_kind::fleishman)
                   .inflation_factor(0.)  // the published filter, one pass per iteration
                   .do_safety_check(is_safe)
                   .number_of_threads(int(state.range(1)))
-                  .number_of_iterations(prominent::internal::default_filter_iterations));
+                  .flow_iterations(0));  // the default number of filter iterations, no flow
     benchmark::DoNotOptimize(result);
   }
   set_counters(state, input);

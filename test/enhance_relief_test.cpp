@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-// Tests of enhance_relief.h and of its steps, prominent_bilateral_filter.h and inverse_curvature_flow.h.
+// Tests of enhance_relief.h: the whole enhancement, and each of its steps alone (the bilateral filter with
+// `flow_iterations(0)`, the inverse-curvature flow with `bilateral_iterations(0)`).
 #include <prominent/enhance_relief.h>
-#include <prominent/inverse_curvature_flow.h>
-#include <prominent/prominent_bilateral_filter.h>
+#include <prominent/internal/mesh_scale.h>
 
 #include "support/test_meshes.h"
 
@@ -115,12 +115,13 @@ TEST(EnhanceRelief, NoisyReliefGetsLowerNormalErrorThanInputAndFleishman) {
     const Mesh input = relief_mesh(relief, relief.input_positions);
     Mesh prominent_filtered = input, fleishman = input, enhanced = input;
     // the same sigma_c and iterations for both
-    prominent::prominent_bilateral_filter(
-        prominent_filtered, np::filter_scale(prominent::edge_lengths(1.5)).number_of_iterations(3));
-    prominent::prominent_bilateral_filter(fleishman,
-                                          np::filter_kind(prominent::Bilateral_filter_kind::fleishman)
-                                              .filter_scale(prominent::edge_lengths(1.5))
-                                              .number_of_iterations(3));
+    prominent::enhance_relief(
+        prominent_filtered,
+        np::filter_scale(prominent::edge_lengths(1.5)).bilateral_iterations(3).flow_iterations(0));
+    prominent::enhance_relief(fleishman, np::filter_kind(prominent::Bilateral_filter_kind::fleishman)
+                                             .filter_scale(prominent::edge_lengths(1.5))
+                                             .bilateral_iterations(3)
+                                             .flow_iterations(0));
     prominent::enhance_relief(enhanced);
     const double input_error = mean_normal_error(input, relief.clean_positions);
     const double prominent_error = mean_normal_error(prominent_filtered, relief.clean_positions);
@@ -173,12 +174,14 @@ TEST(InverseCurvatureFlow, SteepensAnErodedStepWithinTheHeightRanges) {
   std::vector<double> low, high;
   height_ranges(before, radius, low, high);
   const double slope_before = Eroded_step::max_slope(mesh);
-  const prominent::Curvature_flow_result result = prominent::inverse_curvature_flow(
-      mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)})
-                .base_normal_map(Constant_vector_map{Vector_3(0, 0, 1)})
-                .height_range_radius(prominent::absolute_length(radius))
-                .flow_step(prominent::edge_lengths(0.2))
-                .number_of_iterations(30));
+  const prominent::Curvature_flow_result result =
+      prominent::enhance_relief(mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)})
+                                          .base_normal_map(Constant_vector_map{Vector_3(0, 0, 1)})
+                                          .height_range_radius(prominent::absolute_length(radius))
+                                          .flow_step(prominent::edge_lengths(0.2))
+                                          .bilateral_iterations(0)
+                                          .flow_iterations(30))
+          .flow;
   EXPECT_GT(result.iterations, 1);
   EXPECT_GT(result.number_of_frozen, 0u);
   // the slope across the step grows by at least a quarter
@@ -196,7 +199,8 @@ TEST(InverseCurvatureFlow, LeavesAFlatNoisyRegionInsideItsHeightRange) {
   std::mt19937 random(3);
   std::normal_distribution<double> noise(0, 0.3 * 2.0 / 40);
   Mesh mesh = height_field([&](double, double) { return noise(random); }, 40);
-  prominent::prominent_bilateral_filter(mesh, np::filter_kind(prominent::Bilateral_filter_kind::fleishman));
+  prominent::enhance_relief(mesh,
+                            np::filter_kind(prominent::Bilateral_filter_kind::fleishman).flow_iterations(0));
   const std::vector<Vector3d> before = positions(mesh);
   const double l = prominent::internal::median_edge_length(mesh, mesh.points());
   std::vector<double> low, high;
@@ -204,9 +208,12 @@ TEST(InverseCurvatureFlow, LeavesAFlatNoisyRegionInsideItsHeightRange) {
   double global_low = 0, global_high = 0;
   for (const Vector3d& p : before)
     global_low = std::min(global_low, p.z()), global_high = std::max(global_high, p.z());
-  // field and base normals computed by the flow itself
+  // field and base normals computed by the flow itself, on the mesh as it is
   const auto result =
-      prominent::inverse_curvature_flow(mesh, np::height_range_radius(prominent::absolute_length(3 * l)));
+      prominent::enhance_relief(mesh, np::height_range_radius(prominent::absolute_length(3 * l))
+                                          .bilateral_iterations(0)
+                                          .pre_smoothing_iterations(0))
+          .flow;
   EXPECT_NE(result.stop_reason, prominent::Flow_stop_reason::not_run);
   // the base normals of a noisy plane are within a degree or so of z: allow that tilt over the radius
   const double tilt_tolerance = 3 * l * std::sin(2. / degrees_per_radian);
@@ -288,14 +295,16 @@ TEST(EnhanceRelief, SafetyCheckHoldsBackMovesThatWouldFlipFaces) {
   const auto run = [](bool is_safe, prominent::Curvature_flow_result& result) {
     Mesh mesh = height_field([](double x, double) { return Eroded_step::z(x); }, Eroded_step::cells);
     const std::vector<Vector3d> before = positions(mesh);
-    result = prominent::inverse_curvature_flow(
-        mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)})
-                  .base_normal_map(Constant_vector_map{Vector_3(0.9, 0, 0.436)})
-                  .flow_step(prominent::edge_lengths(40))
-                  .flow_step_cap(prominent::edge_lengths(4))
-                  .height_range_radius(prominent::edge_lengths(30))
-                  .do_safety_check(is_safe)
-                  .number_of_iterations(1));  // CGAL's tags last: they end a prominent chain
+    result =
+        prominent::enhance_relief(mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)})
+                                            .base_normal_map(Constant_vector_map{Vector_3(0.9, 0, 0.436)})
+                                            .flow_step(prominent::edge_lengths(40))
+                                            .flow_step_cap(prominent::edge_lengths(4))
+                                            .height_range_radius(prominent::edge_lengths(30))
+                                            .do_safety_check(is_safe)
+                                            .bilateral_iterations(0)
+                                            .flow_iterations(1))
+            .flow;
     return std::make_pair(count_flipped(mesh, before),
                           CGAL::Polygon_mesh_processing::does_self_intersect(mesh));
   };
@@ -324,10 +333,9 @@ TEST(ProminentBilateralFilter, FleishmanKindIgnoresTheField) {
   const auto relief =
       prominent::synthetic::generate_preset_relief("plane_rosette_letters", 5000, 0.3, false, 7);
   Mesh a = relief_mesh(relief, relief.input_positions), b = a;
-  const auto fleishman = np::filter_kind(prominent::Bilateral_filter_kind::fleishman);
-  prominent::prominent_bilateral_filter(a, fleishman);
-  prominent::prominent_bilateral_filter(
-      b, fleishman.prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)}));
+  const auto fleishman = np::filter_kind(prominent::Bilateral_filter_kind::fleishman).flow_iterations(0);
+  prominent::enhance_relief(a, fleishman);
+  prominent::enhance_relief(b, fleishman.prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)}));
   for (Vertex v : a.vertices()) ASSERT_EQ(to_eigen(a.point(v)), to_eigen(b.point(v)));
 }
 
@@ -353,10 +361,11 @@ TEST(ProminentBilateralFilter, InflatingPassKeepsARoundedBumpFromSinking) {
   const Mesh input = height_field(bump, 40);
   auto top_sinking = [&](double inflation) {
     Mesh mesh = input;
-    prominent::prominent_bilateral_filter(mesh, np::filter_kind(prominent::Bilateral_filter_kind::fleishman)
-                                                    .filter_scale(prominent::edge_lengths(1.75))
-                                                    .number_of_iterations(4)
-                                                    .inflation_factor(inflation));
+    prominent::enhance_relief(mesh, np::filter_kind(prominent::Bilateral_filter_kind::fleishman)
+                                        .filter_scale(prominent::edge_lengths(1.75))
+                                        .bilateral_iterations(4)
+                                        .inflation_factor(inflation)
+                                        .flow_iterations(0));
     double sum = 0;
     int count = 0;
     for (Vertex v : mesh.vertices()) {
@@ -381,8 +390,10 @@ TEST(ProminentBilateralFilter, InflatingPassDoesNotRaiseAKnifeEdge) {
   const auto tent = [&](double x, double) { return slope * std::max(0.0, 3 * h - std::abs(x)); };
   Mesh mesh = height_field(tent, 40);
   const Mesh input = mesh;
-  const prominent::Bilateral_filter_result result = prominent::prominent_bilateral_filter(
-      mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(0, 1, 0)}));
+  const prominent::Bilateral_filter_result result =
+      prominent::enhance_relief(
+          mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(0, 1, 0)}).flow_iterations(0))
+          .bilateral;
   const double l = result.median_edge_length;
   double rise = 0;
   int count = 0;
@@ -405,9 +416,11 @@ TEST(ProminentBilateralFilter, GivesTheSameResultOnPolyhedron) {
       30);
   Mesh mesh = prominent::test::build_mesh<Mesh>(soup);
   Polyhedron polyhedron = prominent::test::build_mesh<Polyhedron>(soup);
-  const auto parameters = np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)});
-  prominent::prominent_bilateral_filter(mesh, parameters);
-  prominent::prominent_bilateral_filter(polyhedron, np::prominent_direction_map(Polyhedron_direction_map{}));
+  const auto parameters =
+      np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)}).flow_iterations(0);
+  prominent::enhance_relief(mesh, parameters);
+  prominent::enhance_relief(polyhedron,
+                            np::prominent_direction_map(Polyhedron_direction_map{}).flow_iterations(0));
   std::size_t i = 0;
   double largest_difference = 0, largest_move = 0;
   const std::vector<Vector3d> moved = positions(mesh);

@@ -14,9 +14,9 @@
 #include <CLI/CLI.hpp>
 
 #include "prominent/enhance_relief.h"
+#include "prominent/internal/mesh_scale.h"
 #include "prominent/io/mesh_io.h"
 #include "prominent/parameters.h"
-#include "prominent/prominent_bilateral_filter.h"
 #include "relief_mesh.h"
 #include "synthetic/synthetic_relief.h"
 
@@ -218,11 +218,12 @@ Score best_fleishman(const Case& c, int threads) {
     Mesh mesh = c.input;
     int done = 0;
     for (int iterations : fleishman_iterations) {
-      prominent::prominent_bilateral_filter(mesh, np::filter_kind(Bilateral_filter_kind::fleishman)
-                                                      .inflation_factor(0.)  // the published filter
-                                                      .filter_scale(absolute_length(scale * c.l))
-                                                      .number_of_threads(threads)
-                                                      .number_of_iterations(iterations - done));
+      prominent::enhance_relief(mesh, np::filter_kind(Bilateral_filter_kind::fleishman)
+                                          .inflation_factor(0.)  // the published filter
+                                          .filter_scale(absolute_length(scale * c.l))
+                                          .number_of_threads(threads)
+                                          .bilateral_iterations(iterations - done)
+                                          .flow_iterations(0));
       done = iterations;
       keep_best(best, score(c, mesh, format("sigma_c %g l, %g iterations", scale, iterations)));
     }
@@ -230,15 +231,15 @@ Score best_fleishman(const Case& c, int threads) {
   return best;
 }
 
-/// The enhancement's own parameters (lengths in l).
+/// The enhancement's own parameters (lengths in l), at the library's defaults.
 struct Enhance_parameters {
-  double filter_scale = prominent::internal::default_filter_scale_factor;
-  int bilateral_iterations = prominent::internal::default_filter_iterations;
-  double inflation = prominent::internal::default_inflation_factor;
-  int flow_iterations = prominent::internal::default_flow_iterations;
-  double flow_step = prominent::internal::default_flow_step_factor;
-  double flow_step_cap = prominent::internal::default_flow_step_cap_factor;
-  double height_range_radius = prominent::internal::default_height_range_radius_factor;
+  double filter_scale = prominent::Enhance_settings{}.filter_scale.value;
+  int bilateral_iterations = prominent::Enhance_settings{}.bilateral_iterations;
+  double inflation = prominent::Enhance_settings{}.inflation_factor;
+  int flow_iterations = prominent::Enhance_settings{}.flow_iterations;
+  double flow_step = prominent::Enhance_settings{}.flow_step.value;
+  double flow_step_cap = prominent::Enhance_settings{}.flow_step_cap.value;
+  double height_range_radius = prominent::Enhance_settings{}.height_range_radius.value;
 
   std::string describe() const {
     char text[256];

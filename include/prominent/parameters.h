@@ -95,38 +95,29 @@ enum strength_threshold_t { strength_threshold };
 enum literal_edge_threshold_t { literal_edge_threshold };
 // -- end of field block: the whole chain
 
-// -- enhancement block (prominent_bilateral_filter.h, inverse_curvature_flow.h, enhance_relief.h)
-/// `prominent::Bilateral_filter_kind::prominent` (default, Eq. 7-8) or `::fleishman` (the same filter
-/// without the field term: Fleishman et al. 2003).
+// -- enhancement block (enhance_relief.h; each documented at its field of `Enhance_settings`)
+/// see `Enhance_settings::filter_kind`
 enum filter_kind_t { filter_kind };
-/// sigma_c of the bilateral filter (METHOD.md §6), a `Length`; neighbours within 2 sigma_c by
-/// connectivity; sigma_s = 0.5 sigma_c and sigma_p = 0.4 sigma_c [paper]. Default in enhance_relief.h.
+/// see `Enhance_settings::filter_scale`
 enum filter_scale_t { filter_scale };
-/// mu of the bilateral filter's inflating pass (a number >= 0; 0: the filter of the paper, one pass per
-/// iteration): each iteration is followed by a pass moving every vertex by -mu times the filter's
-/// displacement (Taubin's lambda|mu with lambda = 1), never farther than its smoothing move, which undoes the
-/// shrinkage of convex and concave parts.
-/// Default in prominent_bilateral_filter.h.
+/// see `Enhance_settings::inflation_factor`
 enum inflation_factor_t { inflation_factor };
 /// input: a readable vertex map of prominent directions (`Vector_3`, a line field), e.g. from
-/// `compute_prominent_field`; computed (on a pre-smoothed copy) when absent.
+/// `compute_prominent_field`; see `Enhancement_inputs::prominent_directions`
 enum prominent_direction_map_t { prominent_direction_map };
-/// tau of the inverse-curvature flow as a `Length`: a vertex moves tau * kappa(s) per iteration, so
-/// `edge_lengths(0.05)` is tau = 0.05 l^2; default in inverse_curvature_flow.h.
+/// see `Enhance_settings::flow_step`
 enum flow_step_t { flow_step };
-/// the largest move of one flow iteration, a `Length`; default in inverse_curvature_flow.h.
+/// see `Enhance_settings::flow_step_cap`
 enum flow_step_cap_t { flow_step_cap };
-/// the radius of the neighbourhood whose heights over the base bound a vertex in the flow (the stopping
-/// rule), a `Length`; default in inverse_curvature_flow.h.
+/// see `Enhance_settings::height_range_radius`
 enum height_range_radius_t { height_range_radius };
-/// iterations of the bilateral step of `enhance_relief` (0: skip it).
+/// see `Enhance_settings::bilateral_iterations`
 enum bilateral_iterations_t { bilateral_iterations };
-/// iteration limit of the flow step of `enhance_relief` (0: skip it; `automatic_iterations`: until the
-/// stopping rule ends it).
+/// see `Enhance_settings::flow_iterations`
 enum flow_iterations_t { flow_iterations };
-/// iterations of the Fleishman filter on the copy the field is computed on (`enhance_relief`).
+/// see `Enhance_settings::pre_smoothing_iterations`
 enum pre_smoothing_iterations_t { pre_smoothing_iterations };
-/// whether moves that would flip a face or create a self-intersection are held back; default true.
+/// see `Enhance_settings::do_safety_check`
 enum do_safety_check_t { do_safety_check };
 // -- end of enhancement block
 

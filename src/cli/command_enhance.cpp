@@ -21,11 +21,11 @@ struct Enhance_options {
   std::string input;
   std::string output;
   Field_chain_options field;
-  surface_mesh::Enhance_settings settings;  ///< the library's defaults; lengths and names set from the text
+  Enhance_settings settings;  ///< the library's defaults; lengths and names set from the text
   std::string filter_scale, flow_step, flow_step_cap, height_range_radius;
-  std::string flow_iterations = internal::default_flow_iterations == internal::automatic_iterations
+  std::string flow_iterations = settings.flow_iterations == automatic_iterations
                                     ? std::string("auto")
-                                    : std::to_string(internal::default_flow_iterations);
+                                    : std::to_string(settings.flow_iterations);
   std::string steps = "bilateral,flow";
   std::string filter;  ///< a key of `filter_names`
   Common_options common;
@@ -42,7 +42,7 @@ const std::map<Flow_stop_reason, std::string> stop_reason_texts{
 
 /// returns the flow's iteration limit from "auto" or a non-negative integer; throws `Usage_error`.
 int parse_flow_iterations(const std::string& text) {
-  if (text == "auto") return internal::automatic_iterations;
+  if (text == "auto") return automatic_iterations;
   int value = -1;
   const char* last = text.data() + text.size();
   const auto [end, error] = std::from_chars(text.data(), last, value);
@@ -70,14 +70,14 @@ std::pair<bool, bool> parse_steps(const std::string& text) {
 }
 
 /// prints the resolved parameters of the enhancement.
-void print_parameters(const Messages& messages, const surface_mesh::Enhance_settings& settings, double l) {
+void print_parameters(const Messages& messages, const Enhance_settings& settings, double l) {
   std::ostringstream line;
   line.precision(6);
   line << "median edge length l = " << l;
   messages.print(line.str());
   if (settings.bilateral_iterations > 0) {
     line.str("");
-    line << "step 1: " << name_of(filter_names, settings.filter)
+    line << "step 1: " << name_of(filter_names, settings.filter_kind)
          << " bilateral filter, sigma_c = " << describe_length(settings.filter_scale, l) << ", "
          << settings.bilateral_iterations << " iterations";
     if (settings.inflation_factor > 0)
@@ -91,9 +91,8 @@ void print_parameters(const Messages& messages, const surface_mesh::Enhance_sett
          << settings.flow_step.resolve(l) / l << " l^2), step cap "
          << describe_length(settings.flow_step_cap, l) << ", height ranges within "
          << describe_length(settings.height_range_radius, l) << ", ";
-    if (settings.flow_iterations == internal::automatic_iterations)
-      line << "iterations until the stopping rule (at most " << internal::automatic_flow_iteration_limit
-           << ")";
+    if (settings.flow_iterations == automatic_iterations)
+      line << "iterations until the stopping rule (at most " << automatic_flow_iteration_limit << ")";
     else
       line << "at most " << settings.flow_iterations << " iterations";
     messages.print(line.str());
@@ -137,14 +136,14 @@ int run_enhance(const Enhance_options& options) {
   check_output_path(options.output, options.input, {".ply", ".off", ".obj", ".stl"});
   const Messages messages(options.common.is_quiet);
   const Thread_limit thread_limit(options.common.threads);
-  surface_mesh::Enhance_settings settings = options.settings;
-  settings.field = resolve_field_settings(options.field, options.common.threads);
+  Enhance_settings settings = options.settings;
+  const surface_mesh::Field_settings field = resolve_field_settings(options.field, options.common.threads);
   if (!options.filter_scale.empty()) settings.filter_scale = parse_length(options.filter_scale);
   if (!options.flow_step.empty()) settings.flow_step = parse_length(options.flow_step);
   if (!options.flow_step_cap.empty()) settings.flow_step_cap = parse_length(options.flow_step_cap);
   if (!options.height_range_radius.empty())
     settings.height_range_radius = parse_length(options.height_range_radius);
-  if (!options.filter.empty()) settings.filter = filter_names.at(options.filter);
+  if (!options.filter.empty()) settings.filter_kind = filter_names.at(options.filter);
   settings.flow_iterations = parse_flow_iterations(options.flow_iterations);
   const auto [has_bilateral, has_flow] = parse_steps(options.steps);
   if (!has_bilateral) settings.bilateral_iterations = 0;
@@ -160,7 +159,7 @@ int run_enhance(const Enhance_options& options) {
   const auto start = std::chrono::steady_clock::now();
   {
     const Progress progress("enhancing", messages.shows_progress());
-    result = surface_mesh::enhance(loaded.mesh, settings);
+    result = surface_mesh::enhance(loaded.mesh, settings, field);
   }
   const double seconds = seconds_since(start);
   if (!(result.median_edge_length > 0))
@@ -171,7 +170,7 @@ int run_enhance(const Enhance_options& options) {
     messages.print("field (computed once on a copy pre-smoothed by " +
                    std::to_string(settings.pre_smoothing_iterations) +
                    " iterations of the filter without its field term):");
-    print_field_parameters(messages, settings.field, result.field);
+    print_field_parameters(messages, field, result.field);
     print_field_summary(messages, result.field);
     if (!result.field.is_solved) {
       std::ostringstream error;
@@ -179,7 +178,7 @@ int run_enhance(const Enhance_options& options) {
       error << options.input << ": the field solve failed (relative residual "
             << result.field.field.relative_residual << " after " << result.field.field.iterations
             << " iterations)";
-      if (settings.field.solver == Field_solver::conjugate_gradient) error << "; try --solver direct";
+      if (field.solver == Field_solver::conjugate_gradient) error << "; try --solver direct";
       throw std::runtime_error(error.str());
     }
   }
@@ -209,7 +208,7 @@ int run_enhance(const Enhance_options& options) {
 
 Command add_enhance_command(CLI::App& app) {
   auto options = std::make_shared<Enhance_options>();
-  surface_mesh::Enhance_settings& settings = options->settings;
+  Enhance_settings& settings = options->settings;
   CLI::App* command = app.add_subcommand(
       "enhance", "enhance a relief: prominent bilateral filter, then inverse-curvature flow (mesh output)");
   command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
@@ -244,7 +243,7 @@ Command add_enhance_command(CLI::App& app) {
       ->add_option("--filter", options->filter,
                    "prominent: the field-guided filter (Eq. 7-8); fleishman: the same without the field term")
       ->check(CLI::IsMember(filter_names))
-      ->default_str(name_of(filter_names, settings.filter));
+      ->default_str(name_of(filter_names, settings.filter_kind));
   command
       ->add_option("--pre-smoothing", settings.pre_smoothing_iterations,
                    "iterations of the filter without its field term on the copy the field is computed on")

@@ -1,55 +1,47 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#include <prominent/internal/mesh_copy.h>
 #include <prominent/surface_mesh/enhance.h>
-
-#include <CGAL/property_map.h>
 
 namespace prominent::surface_mesh {
 
 namespace {
 
-/// A readable vertex map of booleans over a vector indexed by vertex index (false past its end).
-struct Constraint_map {
-  using key_type = Mesh::Vertex_index;
-  using value_type = bool;
-  using reference = bool;
-  using category = boost::readable_property_map_tag;
-  const std::vector<std::uint8_t>* flags = nullptr;
-  friend bool get(const Constraint_map& map, key_type v) {
-    return std::size_t(v) < map.flags->size() && (*map.flags)[std::size_t(v)] != 0;
-  }
-};
+std::vector<Eigen::Vector3d> to_eigen(const std::vector<Kernel::Vector_3>& vectors) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(vectors.size());
+  for (const auto& v : vectors) out.emplace_back(v.x(), v.y(), v.z());
+  return out;
+}
 
 }  // namespace
 
-Enhancement_result enhance(Mesh& mesh, const Enhance_settings& settings) {
+Enhancement_result enhance(Mesh& mesh, const Enhance_settings& settings, const Field_settings& field,
+                           const std::vector<std::uint8_t>& is_constrained) {
   CGAL_precondition(!mesh.has_garbage());
-  CGAL_precondition(settings.is_constrained.empty() ||
-                    settings.is_constrained.size() == mesh.number_of_vertices());
-  const Field_settings& field = settings.field;
-  const auto np = parameters::neighborhood_rings(field.rings)
-                      .jet_degree(field.degree)
-                      .base_scale(field.base_scale)
-                      .fit_radius(field.fit_radius)
-                      .curvature_threshold(field.curvature_threshold)
-                      .residual_threshold(field.residual_threshold)
-                      .strength_threshold(field.strength_threshold)
-                      .literal_edge_threshold(field.literal_edge_threshold)
-                      .constraint_weight(field.constraint_weight)
-                      .field_representation(field.representation)
-                      .field_solver(field.solver)
-                      .filter_kind(settings.filter)
-                      .filter_scale(settings.filter_scale)
-                      .inflation_factor(settings.inflation_factor)
-                      .bilateral_iterations(settings.bilateral_iterations)
-                      .flow_iterations(settings.flow_iterations)
-                      .pre_smoothing_iterations(settings.pre_smoothing_iterations)
-                      .flow_step(settings.flow_step)
-                      .flow_step_cap(settings.flow_step_cap)
-                      .height_range_radius(settings.height_range_radius)
-                      .do_safety_check(settings.do_safety_check)
-                      .number_of_threads(settings.threads)
-                      .vertex_is_constrained_map(Constraint_map{&settings.is_constrained});
-  return enhance_relief(mesh, np);
+  CGAL_precondition(is_constrained.empty() || is_constrained.size() == mesh.number_of_vertices());
+  auto copy = internal::copy_mesh(mesh, mesh.points());
+  const std::vector<Eigen::Vector3d> original = copy.mesh.points;
+  Enhancement_inputs inputs;
+  inputs.is_constrained = is_constrained;
+  const auto compute_smoothed_field = [&](const Array_mesh& smoothed) {
+    Mesh moved = mesh;
+    for (std::size_t i = 0; i < copy.size(); ++i) {
+      const Eigen::Vector3d& p = smoothed.points[i];
+      moved.point(copy.vertices[i]) = Kernel::Point_3(p.x(), p.y(), p.z());
+    }
+    Field_settings without_progress = field;
+    without_progress.threads = settings.threads;
+    without_progress.progress = nullptr;
+    const Field_values values = compute_field(moved, without_progress);
+    Enhancement_field out;
+    out.prominent_directions = to_eigen(values.prominent_directions);
+    out.base_normals = to_eigen(values.base_normals);
+    out.result = values.result;
+    return out;
+  };
+  const Enhancement_result result = core::enhance_relief(copy.mesh, settings, inputs, compute_smoothed_field);
+  internal::write_points(copy, original, copy.mesh.points, mesh.points());
+  return result;
 }
 
 }  // namespace prominent::surface_mesh

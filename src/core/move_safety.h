@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_MOVE_SAFETY_H
-#define PROMINENT_INTERNAL_MOVE_SAFETY_H
+#ifndef PROMINENT_SRC_CORE_MOVE_SAFETY_H
+#define PROMINENT_SRC_CORE_MOVE_SAFETY_H
 
 // The safety check of the enhancement steps (METHOD.md §6): a batch of vertex moves (computed all from the
 // old positions, Jacobi style) is applied except where it would flip a face or create a self-intersection,
@@ -20,7 +20,7 @@
 // the moves of one step are a fraction of an edge length, so a new contact can only arise between faces
 // that are that close. Pairs that already intersected before the moves are not new and are ignored.
 
-#include <prominent/internal/flat_mesh.h>
+#include <prominent/core/array_mesh.h>
 #include <prominent/internal/parallel.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -41,8 +41,7 @@ namespace prominent::internal {
 /// neighbourhood, unless it was already farther before the move or in the input (see `Move_safety`).
 constexpr double minimal_surface_cosine = 0.5;
 
-/// Applies batches of vertex moves to a flat mesh without flipping faces or creating self-intersections.
-template <typename FlatMesh>
+/// Applies batches of vertex moves to a mesh without flipping faces or creating self-intersections.
 class Move_safety {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Point = Kernel::Point_3;
@@ -51,7 +50,7 @@ class Move_safety {
 
  public:
   /// prepares the candidate face pairs of `flat` (its connectivity; positions are passed to `apply`).
-  Move_safety(const FlatMesh& flat, int threads) : flat_(flat), threads_(threads) {
+  Move_safety(const Array_mesh& flat, int threads) : flat_(flat), threads_(threads) {
     build_pairs();
     const std::size_t m = flat.triangles.size();
     reference_normals_.resize(m);
@@ -256,7 +255,7 @@ class Move_safety {
 
   static constexpr std::size_t block_size = 4096;
 
-  const FlatMesh& flat_;
+  const Array_mesh& flat_;
   int threads_;
   std::vector<Index> pair_offsets_, pairs_;
   std::vector<Eigen::Vector3d> reference_normals_;  ///< unit face normals of the input of the run
@@ -267,4 +266,4 @@ class Move_safety {
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_MOVE_SAFETY_H
+#endif  // PROMINENT_SRC_CORE_MOVE_SAFETY_H

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_RELIEF_ENHANCER_H
-#define PROMINENT_INTERNAL_RELIEF_ENHANCER_H
+#ifndef PROMINENT_SRC_CORE_RELIEF_ENHANCER_H
+#define PROMINENT_SRC_CORE_RELIEF_ENHANCER_H
 
-// The two enhancement steps of Kolomenkin et al. (IJCV 2011, §4; METHOD.md §6) on a flat copy of the mesh.
+// The two enhancement steps of Kolomenkin et al. (IJCV 2011, §4; METHOD.md §6) on an `Array_mesh`.
 //
 // Step 1, the prominent bilateral filter (Eq. 7-8): p' = p + delta_p n_p with
 //   delta_p = sum_j W_j h_j / sum_j W_j,  W_j = exp(-d_j^2/2 sc^2) exp(-h_j^2/2 ss^2) exp(-r_j^2/2 sp^2),
@@ -35,10 +35,12 @@
 // residual noise as fast as it steepens the relief; the cross-section of a relief changes little along a
 // feature, so the average keeps the steepening and removes most of the noise.
 
-#include <prominent/enhancement_results.h>
+#include "core/move_safety.h"
+
+#include <prominent/core/array_mesh.h>
+#include <prominent/core/enhancement.h>
 #include <prominent/internal/along_field_average.h>
 #include <prominent/internal/flat_mesh.h>
-#include <prominent/internal/move_safety.h>
 #include <prominent/internal/parallel.h>
 
 #include <Eigen/Cholesky>
@@ -69,20 +71,15 @@ constexpr double flow_curvature_smoothing_reach = 2;
 constexpr double curvature_fit_minimal_rcond = 1e-10;
 /// the flow stops when no vertex moved more than this many l in an iteration.
 constexpr double negligible_flow_step = 1e-3;
-/// the iteration cap of the flow's automatic mode (`flow_iterations(automatic_iterations)`).
-constexpr int automatic_flow_iteration_limit = 200;
 /// a vertex whose normal makes a larger angle than acos(this) (~84 degrees) with its base normal is on a wall
 /// (or folded over its base): it is frozen where it is.
 constexpr double minimal_normal_base_cosine = 0.1;
 /// a direction shorter than this after projection on the tangent plane gives no field term.
 constexpr double minimal_direction_length = 1e-6;
 
-/// the value of an iteration count asking the flow to run until its stopping rule ends it.
-constexpr int automatic_iterations = -1;
-
 /// computes the unit area-weighted normal of every vertex of `flat` (zero where the faces have no area).
-template <typename FlatMesh>
-void compute_vertex_normals(const FlatMesh& flat, int threads, std::vector<Eigen::Vector3d>& normals) {
+inline void compute_vertex_normals(const Array_mesh& flat, int threads,
+                                   std::vector<Eigen::Vector3d>& normals) {
   normals.resize(flat.size());
   parallel_for_each_index(flat.size(), threads, {},
                           [&](std::size_t i) { normals[i] = area_weighted_vertex_normal(flat, Index(i)); });
@@ -92,9 +89,9 @@ void compute_vertex_normals(const FlatMesh& flat, int threads, std::vector<Eigen
 /// vertex and its 1-ring, normalised. On a noisy scan the 1-ring normal alone is off by tens of degrees, and
 /// moving along it drags vertices sideways; the one-ring average (a 2-ring support) is the mollified
 /// normal Fleishman et al. recommend, used by both filters alike.
-template <typename FlatMesh>
-void compute_smoothed_normals(const FlatMesh& flat, int threads, std::vector<Eigen::Vector3d>& normals,
-                              std::vector<Eigen::Vector3d>& scratch) {
+inline void compute_smoothed_normals(const Array_mesh& flat, int threads,
+                                     std::vector<Eigen::Vector3d>& normals,
+                                     std::vector<Eigen::Vector3d>& scratch) {
   compute_vertex_normals(flat, threads, scratch);
   normals.resize(flat.size());
   parallel_for_each_index(flat.size(), threads, {}, [&](std::size_t i) {
@@ -115,11 +112,10 @@ inline Eigen::Vector3d tangent_direction(const Eigen::Vector3d& direction, const
 }
 
 /// Runs the enhancement steps on `flat.points` (the current positions) with the safety check.
-template <typename FlatMesh>
 class Relief_enhancer {
  public:
   /// `is_constrained[i]`: vertex i never moves. `is_safe`: hold back moves that flip or self-intersect.
-  Relief_enhancer(FlatMesh& flat, std::vector<std::uint8_t> is_constrained, int threads, bool is_safe,
+  Relief_enhancer(Array_mesh& flat, std::vector<std::uint8_t> is_constrained, int threads, bool is_safe,
                   double median_edge_length)
       : flat_(flat),
         is_constrained_(std::move(is_constrained)),
@@ -371,18 +367,18 @@ class Relief_enhancer {
     return std::isfinite(curvature) ? curvature : 0.;
   }
 
-  FlatMesh& flat_;
+  Array_mesh& flat_;
   std::vector<std::uint8_t> is_constrained_;
   int threads_;
   bool is_safe_;
   double l_;
   Thread_local<Neighborhood_gatherer> gatherers_;
   Thread_local<std::vector<Index>> neighbors_;
-  std::optional<Move_safety<FlatMesh>> safety_;
+  std::optional<Move_safety> safety_;
   std::vector<Eigen::Vector3d> normals_, scratch_, proposed_, smoothing_moves_;  // the filter's work arrays
   std::vector<std::uint8_t> ever_held_;
 };
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_RELIEF_ENHANCER_H
+#endif  // PROMINENT_SRC_CORE_RELIEF_ENHANCER_H

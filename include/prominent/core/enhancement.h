@@ -1,0 +1,158 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_CORE_ENHANCEMENT_H
+#define PROMINENT_CORE_ENHANCEMENT_H
+
+// Relief enhancement (Kolomenkin et al., IJCV 2011, §4; METHOD.md §6) over an `Array_mesh`: the prominent
+// field computed once on a pre-smoothed copy, the prominent bilateral filter with its inflating passes
+// (step 1), then the inverse-curvature flow with its stopping rule (step 2). One algorithm, one entry
+// point: the settings choose the steps (`bilateral_iterations = 0` skips the filter, `flow_iterations = 0`
+// the flow, `filter_kind = fleishman` is the baseline filter, `inflation_factor = 0` the paper's filter).
+
+#include <prominent/compute_prominent_field.h>
+#include <prominent/core/array_mesh.h>
+#include <prominent/length.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace prominent {
+
+/// Which bilateral filter the enhancement runs.
+enum class Bilateral_filter_kind {
+  prominent,  ///< Eq. 7-8: the range and spatial weights of Fleishman et al. times the field term
+  fleishman   ///< Fleishman, Drori, Cohen-Or 2003: the same filter without the field term
+};
+
+/// the value of `Enhance_settings::flow_iterations` asking the flow to run until its stopping rule ends it.
+constexpr int automatic_iterations = -1;
+/// the iteration cap of the flow's automatic mode.
+constexpr int automatic_flow_iteration_limit = 200;
+
+/// The parameters of the enhancement: the one place of their defaults and meaning. The defaults were
+/// chosen with the synthetic sweep of benchmark/RESULTS-enhance.md (noise 0.3 l, plain and eroded reliefs).
+struct Enhance_settings {
+  /// the bilateral filter of step 1; `fleishman` needs no field.
+  Bilateral_filter_kind filter_kind = Bilateral_filter_kind::prominent;
+  /// sigma_c of the bilateral filter (METHOD.md §6); neighbours within 2 sigma_c by connectivity;
+  /// sigma_s = 0.5 sigma_c and sigma_p = 0.4 sigma_c [paper]. With the inflating pass each iteration
+  /// removes noise without sinking plateaus, so a wider filter and more iterations pay: 1.75 l and 4
+  /// iterations (without it, the paper's filter, the best were 1.25 l and 3).
+  Length filter_scale = edge_lengths(1.75);
+  /// iterations of the bilateral filter (step 1); 0 skips it.
+  int bilateral_iterations = 4;
+  /// mu of the inflating pass (>= 0): each filter iteration is followed by a pass moving every vertex by
+  /// -mu times the filter's displacement (Taubin's lambda|mu with lambda = 1), never farther than its
+  /// smoothing move, which undoes the shrinkage of convex and concave parts; 0 is the paper's filter.
+  double inflation_factor = 1;
+  /// iterations of the filter without its field term (and with the inflating pass) on the copy the field
+  /// is computed on (METHOD.md §6: "the field computed once on a slightly pre-smoothed copy").
+  int pre_smoothing_iterations = 1;
+  /// iteration limit of the inverse-curvature flow (step 2); 0 skips it; `automatic_iterations` runs it
+  /// until its stopping rule ends it (at most `automatic_flow_iteration_limit`).
+  int flow_iterations = 5;
+  /// tau of the flow as a length: a vertex moves tau kappa(s) per iteration, and tau = flow_step * l, so
+  /// `edge_lengths(0.08)` is tau = 0.08 l^2. With kappa(s) averaged along the features, 0.08 l^2 over 5
+  /// iterations brings eroded reliefs 0.004-0.006 l closer to the sharp original than no flow; 0.2 l^2
+  /// sharpens already sharp steps past their true profile (+1.5 degrees of mean normal error).
+  Length flow_step = edge_lengths(0.08);
+  /// the largest move of one vertex in one flow iteration.
+  Length flow_step_cap = edge_lengths(0.1);
+  /// the radius of the neighbourhood whose heights over the base bound a vertex in the flow (the
+  /// stopping rule, paper Fig. 11).
+  Length height_range_radius = edge_lengths(3);
+  /// whether moves that would flip a face or create a self-intersection (CGAL's exact predicates) are
+  /// held back.
+  bool do_safety_check = true;
+  /// number of threads; 0 lets TBB choose, 1 runs sequentially. Results do not depend on it.
+  int threads = 0;
+};
+
+/// Optional inputs of the enhancement, one entry per vertex; an empty vector is an absent input.
+struct Enhancement_inputs {
+  std::vector<Eigen::Vector3d> prominent_directions;  ///< a line field; else computed
+  std::vector<Eigen::Vector3d> base_normals;          ///< oriented like the surface normals; else computed
+  std::vector<double> betas;  ///< beta of Eq. 4: when given, the flow moves only where beta > 1/2
+  std::vector<std::uint8_t> is_constrained;  ///< 1: the vertex never moves
+};
+
+/// What the bilateral filter (step 1) did.
+struct Bilateral_filter_result {
+  int iterations = 0;  ///< iterations run
+  std::size_t number_of_vertices = 0;
+  std::size_t number_of_moved = 0;      ///< vertices whose position changed
+  std::size_t number_of_held_back = 0;  ///< vertices held back at least once by the safety check
+  double largest_move = 0;              ///< largest distance of a vertex from its start, mesh units
+  double median_edge_length = 0;        ///< l
+  double filter_scale = 0;              ///< resolved sigma_c, mesh units
+  double inflation_factor = 0;          ///< mu of the inflating pass after each iteration (0: none)
+  double mean_neighbors = 0;            ///< vertices within 2 sigma_c per vertex (last iteration)
+};
+
+/// Why the inverse-curvature flow stopped.
+enum class Flow_stop_reason {
+  not_run,           ///< no iteration was asked for
+  all_frozen,        ///< every free vertex reached a bound of its height range
+  negligible_steps,  ///< the largest step fell below a thousandth of l
+  iteration_limit    ///< the user's iteration limit (or the automatic mode's cap) was reached
+};
+
+/// What the inverse-curvature flow (step 2) did.
+struct Curvature_flow_result {
+  int iterations = 0;
+  Flow_stop_reason stop_reason = Flow_stop_reason::not_run;
+  std::size_t number_of_vertices = 0;
+  std::size_t number_of_free = 0;       ///< vertices taking part: not constrained, and features if asked
+  std::size_t number_of_frozen = 0;     ///< free vertices frozen at a bound of their height range
+  std::size_t number_of_held_back = 0;  ///< vertices held back at least once by the safety check
+  double frozen_fraction = 0;           ///< frozen / free
+  double largest_step = 0;              ///< largest move of one vertex in one iteration, mesh units
+  double largest_move = 0;              ///< largest distance of a vertex from its start, mesh units
+  double median_edge_length = 0;        ///< l
+  double flow_step = 0;                 ///< resolved tau (mesh units^2)
+  double flow_step_cap = 0;             ///< resolved, mesh units
+  double height_range_radius = 0;       ///< resolved, mesh units
+};
+
+/// What the enhancement did.
+struct Enhancement_result {
+  bool is_field_computed = false;  ///< the field was computed (not given, and a step needed it)
+  Prominent_field_result field;    ///< the field chain's result, when computed
+  Bilateral_filter_result bilateral;
+  Curvature_flow_result flow;
+  std::size_t number_of_vertices = 0;
+  std::size_t number_of_held_back = 0;  ///< vertices held back by the safety check in either step
+  double largest_move = 0;              ///< largest distance of a vertex from its input position
+  double median_edge_length = 0;        ///< l
+  double field_seconds = 0, bilateral_seconds = 0, flow_seconds = 0;  ///< wall time of each stage
+};
+
+/// The prominent field of the pre-smoothed copy, as the enhancement uses it (one entry per vertex).
+struct Enhancement_field {
+  std::vector<Eigen::Vector3d> prominent_directions, base_normals;
+  Prominent_field_result result;
+};
+
+/// computes the field of `smoothed` (the pre-smoothed copy of the mesh) for the enhancement.
+using Enhancement_field_function = std::function<Enhancement_field(const Array_mesh& smoothed)>;
+
+namespace core {
+
+/// enhances the relief of `mesh` (its `points` are updated in place; connectivity never changes): the
+/// field on a copy pre-smoothed by `pre_smoothing_iterations` of the filter without its field term, when
+/// a step needs it and `inputs` do not give it (computed by `compute_field`), then the bilateral filter
+/// and the flow as `settings` ask.
+/// \pre the resolved `filter_scale` is positive, `inflation_factor` is not negative, and every non-empty
+///      vector of `inputs` has one entry per vertex
+Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& settings,
+                                  const Enhancement_inputs& inputs,
+                                  const Enhancement_field_function& compute_field);
+
+}  // namespace core
+
+}  // namespace prominent
+
+#endif  // PROMINENT_CORE_ENHANCEMENT_H

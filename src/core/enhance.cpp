@@ -1,0 +1,84 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#include <prominent/core/enhancement.h>
+
+#include "core/relief_enhancer.h"
+
+#include <CGAL/assertions.h>
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+namespace prominent::core {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& settings,
+                                  const Enhancement_inputs& inputs,
+                                  const Enhancement_field_function& compute_field) {
+  const std::size_t n = mesh.size();
+  CGAL_precondition(settings.inflation_factor >= 0);
+  CGAL_precondition(inputs.prominent_directions.empty() || inputs.prominent_directions.size() == n);
+  CGAL_precondition(inputs.base_normals.empty() || inputs.base_normals.size() == n);
+  CGAL_precondition(inputs.betas.empty() || inputs.betas.size() == n);
+  CGAL_precondition(inputs.is_constrained.empty() || inputs.is_constrained.size() == n);
+  const double l = mesh.median_edge_length;
+  const double sigma_c = settings.filter_scale.resolve(l);
+  CGAL_precondition(sigma_c > 0);
+  const double mu = settings.inflation_factor;
+  const bool is_prominent = settings.filter_kind == Bilateral_filter_kind::prominent;
+  // tau kappa is a length: tau = flow_step * l, so that edge_lengths(f) is f l^2
+  const double tau = settings.flow_step.resolve(l) * l;
+  const double cap = settings.flow_step_cap.resolve(l);
+  const double radius = settings.height_range_radius.resolve(l);
+  std::vector<std::uint8_t> is_constrained = inputs.is_constrained;
+  is_constrained.resize(n, 0);
+
+  Enhancement_result result;
+  result.number_of_vertices = n;
+  result.median_edge_length = l;
+  const std::vector<Eigen::Vector3d> original = mesh.points;
+  std::vector<Eigen::Vector3d> directions = inputs.prominent_directions, base_normals = inputs.base_normals;
+  const bool needs_directions =
+      settings.flow_iterations != 0 || (settings.bilateral_iterations > 0 && is_prominent);
+  auto start = Clock::now();
+  if (needs_directions && (directions.empty() || (settings.flow_iterations != 0 && base_normals.empty()))) {
+    Array_mesh smoothed = mesh;
+    if (settings.pre_smoothing_iterations > 0) {
+      internal::Relief_enhancer smoother(smoothed, is_constrained, settings.threads, false, l);
+      smoother.filter(settings.pre_smoothing_iterations, sigma_c, nullptr, mu);
+      smoothed.median_edge_length = median_edge_length(smoothed);
+    }
+    Enhancement_field field = compute_field(smoothed);
+    result.is_field_computed = true;
+    result.field = field.result;
+    if (directions.empty()) directions = std::move(field.prominent_directions);
+    if (base_normals.empty()) base_normals = std::move(field.base_normals);
+  }
+  result.field_seconds = seconds_since(start);
+
+  internal::Relief_enhancer enhancer(mesh, is_constrained, settings.threads, settings.do_safety_check, l);
+  start = Clock::now();
+  result.bilateral =
+      enhancer.filter(settings.bilateral_iterations, sigma_c, is_prominent ? &directions : nullptr, mu);
+  result.bilateral_seconds = seconds_since(start);
+  start = Clock::now();
+  result.flow = enhancer.flow(settings.flow_iterations, tau, cap, radius, directions, base_normals,
+                              inputs.betas.empty() ? nullptr : &inputs.betas);
+  result.flow_seconds = seconds_since(start);
+
+  result.number_of_held_back = enhancer.number_of_held_back();
+  for (std::size_t i = 0; i < n; ++i)
+    result.largest_move = std::max(result.largest_move, (mesh.points[i] - original[i]).norm());
+  return result;
+}
+
+}  // namespace prominent::core
