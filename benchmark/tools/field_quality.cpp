@@ -14,6 +14,7 @@
 
 #include "prominent/compute_base_normals.h"
 #include "prominent/compute_prominent_field.h"
+#include "tool_support.h"
 #include "prominent/compute_relief_directions.h"
 #include "prominent/io/mesh_io.h"
 #include "prominent/parameters.h"
@@ -65,12 +66,13 @@ constexpr double literal_edge_threshold = 2.0;
 
 /// The field's tunable parameters; lengths in units of the median edge length l.
 struct Settings {
-  double curvature_threshold = prominent::internal::default_curvature_threshold;
-  double residual_threshold = prominent::internal::default_residual_threshold;
-  double strength_threshold = prominent::internal::default_strength_threshold_factor;
-  double base_scale = prominent::internal::default_base_scale_factor;
-  double fit_radius = prominent::internal::default_fit_radius_factor;
-  double constraint_weight = prominent::internal::default_constraint_weight;
+  // the library's defaults (relative lengths as their multiple of l)
+  double curvature_threshold = prominent::Field_settings{}.curvature_threshold;
+  double residual_threshold = prominent::Field_settings{}.residual_threshold;
+  double strength_threshold = prominent::Field_settings{}.strength_threshold.value;
+  double base_scale = prominent::Field_settings{}.base_scale.value;
+  double fit_radius = prominent::Field_settings{}.fit_radius.value;
+  double constraint_weight = prominent::Field_settings{}.smooth.constraint_weight;
   double literal_edge_threshold = 0;  ///< 0: the relative residual test; > 0: the paper's theta
 
   /// returns the settings as a tuple, for ordering and comparison.
@@ -223,16 +225,7 @@ Field_scores score_field(const Relief_case& c, const Settings& settings, Field_r
   return scores;
 }
 
-/// returns the first "model name" of /proc/cpuinfo, or "unknown".
-std::string cpu_model() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);) {
-    if (line.rfind("model name", 0) != 0) continue;
-    const std::size_t colon = line.find(':');
-    if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
-  }
-  return "unknown";
-}
+using prominent::tools::cpu_model;
 
 /// prints the command line, the machine and the date as the header lines of the output.
 void print_header(int argc, char** argv, const std::string& title) {
@@ -446,14 +439,7 @@ int main(int argc, char** argv) {
   app.add_option("--fit-radius", settings.fit_radius, "R, x l")->capture_default_str();
   app.add_option("--constraint-weight", settings.constraint_weight, "0: hard constraints")
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  if (const auto exit_code = prominent::tools::parse_arguments(app, argc, argv)) return *exit_code;
 
   try {
     if (is_sweep) {
