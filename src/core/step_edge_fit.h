@@ -23,6 +23,8 @@
 // the residual can only be compared with what a constant leaves unexplained (a paraboloid gives 2/3
 // against the variance but a misleading 1/6 against E_tot).
 
+#include <prominent/core/constants.h>
+
 #include "core/height_image_fit.h"
 
 #include <algorithm>
@@ -74,14 +76,14 @@ inline double explained_energy(const Height_image& image, double R, double cs, d
   const double odd = r.g_n * r.g_n / 4 + r.g_n * R2 * (r.a_n + r.c_n) / 24 +
                      R4 * (5 * r.a_n * r.a_n + 6 * r.a_n * r.c_n + 5 * r.c_n * r.c_n) / 2304;
   const double even = r.A_n * r.A_n / 32 + r.A_n * r.C_m / 48 + 5 * r.C_m * r.C_m / 288;
-  return M_PI * (R4 * odd + R6 * even);
+  return pi * (R4 * odd + R6 * even);
 }
 
 /// returns E_tot = int_disk (I - c0)^2 over the disk of radius `R` (METHOD.md §3).
 inline double total_energy(const Height_image& image, double R) {
   const Height_image& I = image;
   const double R2 = R * R, R4 = R2 * R2, R6 = R4 * R2, R8 = R4 * R4;
-  return M_PI * (R4 * (I.g1 * I.g1 + I.g2 * I.g2) / 4 + R6 * (I.g1 * (I.a + I.c) + I.g2 * (I.b + I.d)) / 24 +
+  return pi * (R4 * (I.g1 * I.g1 + I.g2 * I.g2) / 4 + R6 * (I.g1 * (I.a + I.c) + I.g2 * (I.b + I.d)) / 24 +
                  R8 *
                      (5 * I.a * I.a + 9 * I.b * I.b + 9 * I.c * I.c + 5 * I.d * I.d + 6 * I.a * I.c +
                       6 * I.b * I.d) /
@@ -92,7 +94,7 @@ inline double total_energy(const Height_image& image, double R) {
 /// returns int_disk (I - mean I)^2 over the disk of radius `R`: E_tot less what a constant explains.
 inline double variance_energy(const Height_image& image, double R) {
   const double R2 = R * R, trace = image.A + image.C;
-  return std::max(0., total_energy(image, R) - M_PI * R2 * R2 * R2 * trace * trace / 64);
+  return std::max(0., total_energy(image, R) - pi * R2 * R2 * R2 * trace * trace / 64);
 }
 
 /// returns the coefficients e0..e3 of the best 1-D cubic E(t) across (cs, sn) on the disk of radius `R`.
@@ -152,7 +154,7 @@ struct Explained_energy_series {
       std::array<std::array<double, 8>, samples> rows;
       Table() {
         for (int j = 0; j < samples; ++j) {
-          const double phi = M_PI * j / samples;
+          const double phi = pi * j / samples;
           rows[j] = {std::cos(phi),     std::sin(phi),     std::cos(2 * phi), std::sin(2 * phi),
                      std::cos(4 * phi), std::sin(4 * phi), std::cos(6 * phi), std::sin(6 * phi)};
         }
@@ -229,8 +231,8 @@ inline Step_edge_fit fit_step_edge(const Height_image& image, double R) {
     Sample_table() {
       for (int j = 0; j < step_direction_samples; ++j)
         for (int k = 0; k < 3; ++k) {
-          harmonics[j][2 * k] = std::cos((k + 1) * 2 * M_PI * j / step_direction_samples);
-          harmonics[j][2 * k + 1] = std::sin((k + 1) * 2 * M_PI * j / step_direction_samples);
+          harmonics[j][2 * k] = std::cos((k + 1) * 2 * pi * j / step_direction_samples);
+          harmonics[j][2 * k + 1] = std::sin((k + 1) * 2 * pi * j / step_direction_samples);
         }
     }
   };
@@ -246,12 +248,12 @@ inline Step_edge_fit fit_step_edge(const Height_image& image, double R) {
                           series.beta[2] * h[5];
     if (energy > best_energy) best_energy = energy, best = j;
   }
-  const double psi_spacing = 2 * M_PI / step_direction_samples;
+  const double psi_spacing = 2 * pi / step_direction_samples;
   double phi = 0.5 * refine_maximum(series, psi_spacing * (best - 1), psi_spacing * (best + 1));
   double cs = std::cos(phi), sn = std::sin(phi);
   Step_edge_fit fit;
   fit.explained_energy = explained_energy(image, R, cs, sn);
-  const double sample_phi = M_PI * best / step_direction_samples;
+  const double sample_phi = pi * best / step_direction_samples;
   const double sample_energy = explained_energy(image, R, std::cos(sample_phi), std::sin(sample_phi));
   if (fit.explained_energy < sample_energy) {  // the refinement cannot lose, but keep the sample if it did
     phi = sample_phi, cs = std::cos(phi), sn = std::sin(phi);
@@ -261,10 +263,10 @@ inline Step_edge_fit fit_step_edge(const Height_image& image, double R) {
   fit.profile = step_profile(image, R, cs, sn);
   // uphill: the profile rises over the disk, E(R) - E(-R) = 2 R (e1 + e3 R^2) >= 0
   if (fit.profile[1] + fit.profile[3] * R * R < 0) {
-    phi += M_PI;
+    phi += pi;
     fit.profile[1] = -fit.profile[1], fit.profile[3] = -fit.profile[3];
   }
-  fit.angle = std::fmod(phi + 4 * M_PI, 2 * M_PI);
+  fit.angle = std::fmod(phi + 4 * pi, 2 * pi);
   fit.total_energy = total_energy(image, R);
   fit.variance = variance_energy(image, R);
   fit.residual = std::max(0., fit.total_energy - fit.explained_energy);
