@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
-#include <vector>
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
@@ -43,12 +42,11 @@ int main(int argc, char* argv[]) {
     std::cerr << "The field solve failed." << std::endl;
     return EXIT_FAILURE;
   }
-  // lambda from this mesh; reuse `mapping` to colour other meshes of a batch alike.
-  const std::vector<double> values(curvature.begin(), curvature.end());
-  const prominent::Color_mapping mapping = prominent::Color_mapping::arctan(
-      prominent::arctan_lambda_from_data(values), prominent::Color_map_name::grey);
+  // lambda chosen from this mesh (the default: tan(0.45 pi) / P95 of |kappa(s)|); pass
+  // `prominent::parameters::color_mapping(coloring.mapping)` to colour the other meshes of a batch alike.
   auto colors = mesh.add_property_map<Vertex, CGAL::IO::Color>("v:color").first;
-  const prominent::Coloring_result coloring = prominent::compute_coloring(mesh, curvature, colors, mapping);
+  const prominent::Coloring_result coloring = prominent::compute_coloring(mesh, curvature, colors);
+  const prominent::Color_mapping& mapping = coloring.mapping;
   std::cout << "lambda " << mapping.lambda() << "; kappa(s) from " << coloring.minimum << " to "
             << coloring.maximum << ", grey from " << coloring.lowest_value << " to " << coloring.highest_value
             << "\n";

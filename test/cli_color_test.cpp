@@ -9,6 +9,8 @@
 
 #include "support/test_meshes.h"
 
+#include <CGAL/property_map.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -142,8 +144,12 @@ TEST(CliColor, SmoothAlongAveragesTheScalarAlongTheField) {
     directions.emplace_back(sx[v], sy[v], sz[v]);
     normals.emplace_back(nx[v], ny[v], nz[v]);
   }
-  const std::vector<double> expected = prominent::smooth_along_field(
-      mesh, mesh.points(), std::vector<double>(scalar.begin(), scalar.end()), directions, normals, 2., 0.5);
+  const std::vector<double> unsmoothed(scalar.begin(), scalar.end());
+  std::vector<double> expected(n);
+  prominent::smooth_along_field(mesh, CGAL::make_property_map(unsmoothed),
+                                CGAL::make_property_map(directions), CGAL::make_property_map(expected),
+                                prominent::parameters::sigma_along(2.).sigma_across(0.5).vertex_normal_map(
+                                    CGAL::make_property_map(normals)));
   const std::vector<float> written = column(smoothed_table, "prominent_curvature");
   ASSERT_EQ(written.size(), n);
   double largest = 0, changed = 0;

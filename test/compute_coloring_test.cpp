@@ -43,7 +43,7 @@ TEST(ComputeColoring, LinearExtremesMapToTheEndsOfEachColorMap) {
   EXPECT_EQ(inverted.color(-2), (Rgb{255, 255, 255}));
   EXPECT_EQ(inverted.color(3), (Rgb{0, 0, 0}));
   const Color_mapping uniform = Color_mapping::linear(-2, 3, Color_map_name::uniform);
-  const auto& table = prominent::internal::uniform_color_table();
+  const auto& table = prominent::core::uniform_color_table();
   EXPECT_EQ(uniform.color(-2), table.front());
   EXPECT_EQ(uniform.color(3), table.back());
 }
@@ -84,7 +84,7 @@ TEST(ComputeColoring, DataChosenLambdaIsScaleInvariant) {
     std::vector<double> scaled;
     for (double x : values) scaled.push_back(x / s);
     const double lambda = prominent::arctan_lambda_from_data(scaled);
-    EXPECT_NEAR(lambda * prominent::internal::absolute_percentile(scaled, 0.95), std::tan(0.45 * M_PI), 1e-9);
+    EXPECT_NEAR(lambda * prominent::core::absolute_percentile(scaled, 0.95), std::tan(0.45 * M_PI), 1e-9);
     const Color_mapping m = Color_mapping::arctan(lambda);
     const Color_mapping linear = prominent::linear_mapping_from_data(scaled);
     const Color_mapping linear_reference = prominent::linear_mapping_from_data(values);
@@ -112,7 +112,7 @@ TEST(ComputeColoring, ConstantInputGivesOneColor) {
 }
 
 TEST(ComputeColoring, UniformMapGrowsSteadilyInLightness) {
-  const auto& table = prominent::internal::uniform_color_table();
+  const auto& table = prominent::core::uniform_color_table();
   for (std::size_t i = 8; i < table.size(); i += 8) EXPECT_GT(luma(table[i]), luma(table[i - 8])) << i;
   EXPECT_LT(luma(table.front()), 60);
   EXPECT_GT(luma(table.back()), 200);
@@ -151,7 +151,8 @@ TYPED_TEST(ComputeColoringOnMesh, WritesTheMappedHeightAsColors) {
   auto color_map = get(CGAL::dynamic_vertex_property_t<Rgb>(), mesh);
   for (auto v : vertices(mesh)) put(scalar_map, v, get(point_map, v).x());
   const Color_mapping mapping = Color_mapping::linear(-1, 1);
-  const prominent::Coloring_result result = prominent::compute_coloring(mesh, scalar_map, color_map, mapping);
+  const prominent::Coloring_result result =
+      prominent::compute_coloring(mesh, scalar_map, color_map, prominent::parameters::color_mapping(mapping));
   EXPECT_EQ(result.number_of_vertices, num_vertices(mesh));
   EXPECT_EQ(result.number_of_non_finite, 0u);
   EXPECT_DOUBLE_EQ(result.minimum, -1);

@@ -9,6 +9,7 @@
 
 #include "support/test_meshes.h"
 
+#include <CGAL/property_map.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,10 +46,10 @@ TEST(ExtractCurves, LinearScalarGivesOneExactOpenLine) {
   const Mesh mesh = make_grid(1, 20, [](double, double) { return 0.0; });
   Polylines lines;
   const auto result = prominent::extract_zero_crossing_curves(
-      mesh, mesh.points(),
+      mesh,
       samples_of(
           mesh, [](const Point& p) { return p.x() - 0.3; }, [](const Point&) { return 1.0; }),
-      0.5, lines);
+      lines, prominent::parameters::curve_strength_threshold(0.5));
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_FALSE(lines[0].is_closed);
   EXPECT_EQ(result.number_of_polylines, 1u);
@@ -65,8 +66,8 @@ TEST(ExtractCurves, CircleIsOneClosedLineAndTheThresholdCutsIt) {
   const Mesh mesh = make_grid(1, 40, [](double, double) { return 0.0; });
   const auto circle = [](const Point& p) { return p.x() * p.x() + p.y() * p.y() - 0.25; };
   Polylines lines;
-  prominent::extract_zero_crossing_curves(
-      mesh, mesh.points(), samples_of(mesh, circle, [](const Point&) { return 1.0; }), 0.5, lines);
+  prominent::extract_zero_crossing_curves(mesh, samples_of(mesh, circle, [](const Point&) { return 1.0; }),
+                                          lines, prominent::parameters::curve_strength_threshold(0.5));
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_TRUE(lines[0].is_closed);
   const double h = 2.0 / 40;
@@ -75,8 +76,8 @@ TEST(ExtractCurves, CircleIsOneClosedLineAndTheThresholdCutsIt) {
   // Strength 1 above y = 0 only: one open arc, all above.
   Polylines upper;
   prominent::extract_zero_crossing_curves(
-      mesh, mesh.points(), samples_of(mesh, circle, [](const Point& p) { return p.y() > 0 ? 1.0 : 0.0; }),
-      0.75, upper);
+      mesh, samples_of(mesh, circle, [](const Point& p) { return p.y() > 0 ? 1.0 : 0.0; }), upper,
+      prominent::parameters::curve_strength_threshold(0.75));
   ASSERT_EQ(upper.size(), 1u);
   EXPECT_FALSE(upper[0].is_closed);
   for (const Point& p : upper[0].points) EXPECT_GT(p.y(), -h);
@@ -97,9 +98,11 @@ TEST(ExtractCurves, StepEdgeGivesOneReliefEdgeAtTheStep) {
       prominent::surface_mesh::compute_field(mesh, prominent::surface_mesh::Field_settings{});
   ASSERT_TRUE(values.result.is_solved);
   Polylines lines;
-  prominent::extract_curves(mesh, mesh.points(), prominent::Curve_type::relief_edge,
-                            values.differential_quantities, values.relief_curvatures, values.relief_strengths,
-                            values.result.strength_threshold, lines);
+  prominent::extract_curves(mesh, lines,
+                            prominent::parameters::curve_type(prominent::Curve_type::relief_edge)
+                                .relief_curvature_map(CGAL::make_property_map(values.relief_curvatures))
+                                .relief_strength_map(CGAL::make_property_map(values.relief_strengths))
+                                .curve_strength_threshold(values.result.strength_threshold));
   ASSERT_EQ(lines.size(), 1u);
   const double l = values.result.median_edge_length;
   double sum = 0, largest = 0;
@@ -120,7 +123,11 @@ TEST(ExtractCurves, RidgeAndValleyAtTheCrest) {
     const auto quantities = prominent::surface_mesh::estimate_curvature(mesh, {}, result);
     Polylines lines;
     const auto type = sign > 0 ? prominent::Curve_type::ridge : prominent::Curve_type::valley;
-    prominent::extract_curves(mesh, mesh.points(), type, quantities, {}, {}, 0.1, lines);
+    const auto quantity_map = CGAL::make_property_map(quantities);
+    prominent::extract_curves(mesh, lines,
+                              prominent::parameters::curve_type(type)
+                                  .differential_quantities_map(quantity_map)
+                                  .curve_strength_threshold(0.1));
     ASSERT_GE(lines.size(), 1u) << sign;
     std::size_t inner = 0;
     for (const auto& line : lines)
@@ -133,7 +140,10 @@ TEST(ExtractCurves, RidgeAndValleyAtTheCrest) {
     // The other kind finds nothing here.
     Polylines none;
     const auto other = sign > 0 ? prominent::Curve_type::valley : prominent::Curve_type::ridge;
-    prominent::extract_curves(mesh, mesh.points(), other, quantities, {}, {}, 0.1, none);
+    prominent::extract_curves(mesh, none,
+                              prominent::parameters::curve_type(other)
+                                  .differential_quantities_map(quantity_map)
+                                  .curve_strength_threshold(0.1));
     for (const auto& line : none)
       for (const Point& p : line.points) EXPECT_GT(std::abs(p.x()), 2.0) << "only on the flanks' inflections";
   }

@@ -8,6 +8,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/property_map.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,14 +25,23 @@ struct Plane_case {
       [](double u, double v) { return Eigen::Vector3d(u, v, 0); }, -10, 10, -10, 10, 40));
   std::vector<Kernel::Vector_3> across = std::vector<Kernel::Vector_3>(mesh.number_of_vertices(), {1, 0, 0});
   std::vector<Kernel::Vector_3> normals = std::vector<Kernel::Vector_3>(mesh.number_of_vertices(), {0, 0, 1});
+
+  /// returns `values` (by vertex index) smoothed with the sigmas `along` and `across` (mesh units).
+  std::vector<double> smooth(const std::vector<double>& values, double along, double across) const {
+    std::vector<double> out(values.size());
+    prominent::smooth_along_field(
+        mesh, CGAL::make_property_map(values), CGAL::make_property_map(this->across),
+        CGAL::make_property_map(out),
+        prominent::parameters::sigma_along(along).sigma_across(across).vertex_normal_map(
+            CGAL::make_property_map(normals)));
+    return out;
+  }
 };
 
 TEST(SmoothAlongField, KeepsConstants) {
   const Plane_case c;
   const std::vector<double> values(c.mesh.number_of_vertices(), 3.25);
-  for (double v :
-       prominent::smooth_along_field(c.mesh, c.mesh.points(), values, c.across, c.normals, 1.0, 0.25))
-    EXPECT_NEAR(v, 3.25, 1e-12);
+  for (double v : c.smooth(values, 1.0, 0.25)) EXPECT_NEAR(v, 3.25, 1e-12);
 }
 
 TEST(SmoothAlongField, KeepsTheProfileAcrossAndAveragesNoiseAlong) {
@@ -45,8 +55,7 @@ TEST(SmoothAlongField, KeepsTheProfileAcrossAndAveragesNoiseAlong) {
     clean.push_back(std::tanh(x));
     noisy.push_back(clean.back() + noise(random));
   }
-  const auto smoothed =
-      prominent::smooth_along_field(c.mesh, c.mesh.points(), noisy, c.across, c.normals, 2.0, 0.25);
+  const auto smoothed = c.smooth(noisy, 2.0, 0.25);
   double before = 0, after = 0;
   std::size_t count = 0;
   for (auto v : c.mesh.vertices()) {

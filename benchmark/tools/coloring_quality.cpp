@@ -23,6 +23,8 @@
 #include "relief_mesh.h"
 #include "synthetic/synthetic_relief.h"
 
+#include <CGAL/property_map.h>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -173,9 +175,14 @@ int main(int argc, char** argv) {
         std::vector<prominent::surface_mesh::Kernel::Vector_3> normals;
         for (const auto& q : values.differential_quantities) normals.push_back(q.normal);
         const double l = values.result.median_edge_length;
-        const std::vector<double> smoothed = prominent::smooth_along_field(
-            mesh, mesh.points(), values.prominent_curvatures, values.prominent_directions, normals,
-            along_sigma * l, across_sigma * l, threads);
+        std::vector<double> smoothed(values.prominent_curvatures.size());
+        prominent::smooth_along_field(mesh, CGAL::make_property_map(values.prominent_curvatures),
+                                      CGAL::make_property_map(values.prominent_directions),
+                                      CGAL::make_property_map(smoothed),
+                                      prominent::parameters::sigma_along(along_sigma * l)
+                                          .sigma_across(across_sigma * l)
+                                          .number_of_threads(threads)
+                                          .vertex_normal_map(CGAL::make_property_map(normals)));
         const double smoothed_score = spearman(restrict_to(smoothed, relief_vertices), truth);
         // prominent at its own best ring count (the same oracle as the baselines')
         double best_prominent = prominent_score;

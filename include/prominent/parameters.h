@@ -129,6 +129,26 @@ enum pre_smoothing_iterations_t { pre_smoothing_iterations };
 /// whether moves that would flip a face or create a self-intersection are held back; default true.
 enum do_safety_check_t { do_safety_check };
 // -- end of enhancement block
+// -- coloring and curves block (compute_coloring.h, smooth_along_field.h, extract_curves.h)
+/// see `Color_mapping` (core/coloring.h): the mapping `compute_coloring` uses as is (for a batch)
+enum color_mapping_t { color_mapping };
+/// see `Coloring_settings::transfer`
+enum color_transfer_t { color_transfer };
+/// see `Coloring_settings::lambda`
+enum arctan_lambda_t { arctan_lambda };
+/// see `Coloring_settings::colormap`
+enum colormap_t { colormap };
+/// see `Along_field_settings::sigma_along`
+enum sigma_along_t { sigma_along };
+/// see `Along_field_settings::sigma_across`
+enum sigma_across_t { sigma_across };
+/// see `Curves_settings::type`
+enum curve_type_t { curve_type };
+/// see `Curves_settings::strength_threshold`
+enum curve_strength_threshold_t { curve_strength_threshold };
+/// see `Curves_settings::minimal_segments`
+enum minimal_curve_segments_t { minimal_curve_segments };
+// -- end of coloring and curves block
 
 }  // namespace internal_np
 
@@ -300,6 +320,44 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
     return add<internal_np::do_safety_check_t>(k);
   }
   // -- end of enhancement block
+  // -- coloring and curves block
+  template <typename K>
+  auto color_mapping(const K& k) const {
+    return add<internal_np::color_mapping_t>(k);
+  }
+  template <typename K>
+  auto color_transfer(const K& k) const {
+    return add<internal_np::color_transfer_t>(k);
+  }
+  template <typename K>
+  auto arctan_lambda(const K& k) const {
+    return add<internal_np::arctan_lambda_t>(k);
+  }
+  template <typename K>
+  auto colormap(const K& k) const {
+    return add<internal_np::colormap_t>(k);
+  }
+  template <typename K>
+  auto sigma_along(const K& k) const {
+    return add<internal_np::sigma_along_t>(k);
+  }
+  template <typename K>
+  auto sigma_across(const K& k) const {
+    return add<internal_np::sigma_across_t>(k);
+  }
+  template <typename K>
+  auto curve_type(const K& k) const {
+    return add<internal_np::curve_type_t>(k);
+  }
+  template <typename K>
+  auto curve_strength_threshold(const K& k) const {
+    return add<internal_np::curve_strength_threshold_t>(k);
+  }
+  template <typename K>
+  auto minimal_curve_segments(const K& k) const {
+    return add<internal_np::minimal_curve_segments_t>(k);
+  }
+  // -- end of coloring and curves block
 };
 
 namespace internal {
@@ -364,6 +422,17 @@ inline constexpr internal::Parameter_name<internal_np::flow_iterations_t> flow_i
 inline constexpr internal::Parameter_name<internal_np::pre_smoothing_iterations_t> pre_smoothing_iterations{};
 inline constexpr internal::Parameter_name<internal_np::do_safety_check_t> do_safety_check{};
 // -- end of enhancement block
+// -- coloring and curves block
+inline constexpr internal::Parameter_name<internal_np::color_mapping_t> color_mapping{};
+inline constexpr internal::Parameter_name<internal_np::color_transfer_t> color_transfer{};
+inline constexpr internal::Parameter_name<internal_np::arctan_lambda_t> arctan_lambda{};
+inline constexpr internal::Parameter_name<internal_np::colormap_t> colormap{};
+inline constexpr internal::Parameter_name<internal_np::sigma_along_t> sigma_along{};
+inline constexpr internal::Parameter_name<internal_np::sigma_across_t> sigma_across{};
+inline constexpr internal::Parameter_name<internal_np::curve_type_t> curve_type{};
+inline constexpr internal::Parameter_name<internal_np::curve_strength_threshold_t> curve_strength_threshold{};
+inline constexpr internal::Parameter_name<internal_np::minimal_curve_segments_t> minimal_curve_segments{};
+// -- end of coloring and curves block
 }  // namespace parameters
 
 }  // namespace prominent

@@ -2,46 +2,54 @@
 #ifndef PROMINENT_SMOOTH_ALONG_FIELD_H
 #define PROMINENT_SMOOTH_ALONG_FIELD_H
 
-// Anisotropic smoothing of a per-vertex scalar along the feature lines of a direction field [ours]: the
-// prominent field points across the relief's features, and a relief's cross-section changes little along
-// a feature, so averaging a scalar such as kappa(s) with a wide Gaussian along the feature (perpendicular
-// to s in the tangent plane) and a narrow one across it lowers the noise without blurring the step.
+// Anisotropic smoothing of a per-vertex scalar along the feature lines of a direction field [ours]
+// (core/along_field.h holds the method and the settings).
 
-#include <prominent/internal/along_field_average.h>
-#include <prominent/internal/flat_mesh.h>
+#include <prominent/core/along_field.h>
+#include <prominent/internal/mesh_copy.h>
+#include <prominent/internal/named_parameter_tools.h>
+#include <prominent/parameters.h>
 
-#include <CGAL/boost/graph/properties.h>
-
-#include <Eigen/Core>
+#include <CGAL/boost/graph/named_params_helper.h>
 
 #include <vector>
 
 namespace prominent {
 
-/// returns `values` (one per vertex, in the order of `vertices(tmesh)`) averaged with the weights
+/// writes to `smoothed_map` the scalars of `scalar_map` averaged with the weights
 /// exp(-a^2 / 2 sigma_along^2 - c^2 / 2 sigma_across^2), where c = <q - p, s_p> is the offset of a
-/// neighbour q across the feature and a = <q - p, n_p x s_p> along it; neighbours are the vertices reached
-/// by connectivity within 3 sigma_along. `directions` and `normals` are unit vectors in the same order
-/// (`Vector_3` with x() y() z()); a vertex with a zero direction keeps its value.
+/// neighbour q across the feature (s_p from `direction_map`) and a = <q - p, n_p x s_p> along it; neighbours
+/// are the vertices reached by connectivity within 3 sigma_along. A vertex with a zero direction keeps its
+/// value.
 /// \tparam TriangleMesh a model of `FaceListGraph`; triangles only
-template <typename TriangleMesh, typename VertexPointMap, typename Vector>
-std::vector<double> smooth_along_field(const TriangleMesh& tmesh, VertexPointMap vpm,
-                                       const std::vector<double>& values,
-                                       const std::vector<Vector>& directions,
-                                       const std::vector<Vector>& normals, double sigma_along,
-                                       double sigma_across, int threads = 0) {
-  auto index_map = get(CGAL::dynamic_vertex_property_t<internal::Index>(), tmesh);
-  const internal::Flat_mesh<TriangleMesh> flat = internal::make_flat_mesh(tmesh, vpm, index_map);
-  const auto to_eigen = [](const Vector& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); };
-  std::vector<Eigen::Vector3d> across(flat.size()), unit_normals(flat.size());
-  for (std::size_t i = 0; i < flat.size(); ++i) {
-    across[i] = to_eigen(directions[i]);
-    unit_normals[i] = to_eigen(normals[i]);
-  }
-  std::vector<double> out;
-  internal::average_along_directions(flat, values, across, unit_normals, sigma_along, sigma_across, 3,
-                                     threads, out);
-  return out;
+/// \tparam VertexScalarMap a readable vertex property map of numbers
+/// \tparam VertexVectorMap a readable vertex property map of unit tangent vectors (`Vector_3`), e.g. the
+///         prominent field (a line field: s and -s give the same)
+/// \tparam VertexSmoothedMap a writable vertex property map of numbers
+/// \param np accepts `sigma_along`, `sigma_across` (see `Along_field_settings`), `number_of_threads`,
+///        `vertex_point_map` and `vertex_normal_map` (unit normals; default the area-weighted vertex normals)
+template <typename TriangleMesh, typename VertexScalarMap, typename VertexVectorMap,
+          typename VertexSmoothedMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+void smooth_along_field(const TriangleMesh& tmesh, VertexScalarMap scalar_map, VertexVectorMap direction_map,
+                        VertexSmoothedMap smoothed_map,
+                        const NamedParameters& np = CGAL::parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Along_field_settings s;
+  s.sigma_along = choose_parameter(get_parameter(np, internal_np::sigma_along), s.sigma_along);
+  s.sigma_across = choose_parameter(get_parameter(np, internal_np::sigma_across), s.sigma_across);
+  s.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), s.threads);
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tmesh));
+  const internal::Mesh_copy<TriangleMesh> copy = internal::copy_mesh(tmesh, vpm);
+  std::vector<Eigen::Vector3d> normals;  // empty: the area-weighted normals
+  if constexpr (internal::has_parameter<NamedParameters, CGAL::internal_np::vertex_normal_map_t>())
+    normals = internal::read_vectors(copy, get_parameter(np, CGAL::internal_np::vertex_normal_map));
+  internal::write_scalars(
+      copy,
+      core::smooth_along_field(copy.mesh, internal::read_scalars<double>(copy, scalar_map),
+                               internal::read_vectors(copy, direction_map), normals, s),
+      smoothed_map);
 }
 
 }  // namespace prominent

@@ -7,6 +7,8 @@
 
 #include <prominent/smooth_along_field.h>
 
+#include <CGAL/property_map.h>
+
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -20,7 +22,7 @@ struct Color_options {
   std::string output;
   std::string method = "prominent";
   std::string smooth_along;  ///< sigma along the feature lines; empty: no smoothing
-  std::string smooth_across = "0.5l";
+  std::string smooth_across = length_text(Along_field_settings{}.sigma_across);
   Coloring_options coloring;
   Field_chain_options chain;
   Common_options common;
@@ -48,8 +50,15 @@ int run_color(const Color_options& options) {
     std::vector<surface_mesh::Kernel::Vector_3> normals;
     normals.reserve(scalars.size());
     for (const auto& dq : values.differential_quantities) normals.push_back(dq.normal);
-    scalars = smooth_along_field(loaded.mesh, loaded.mesh.points(), scalars, values.prominent_directions,
-                                 normals, along->resolve(l), across.resolve(l), options.common.threads);
+    std::vector<double> smoothed(scalars.size());
+    smooth_along_field(loaded.mesh, CGAL::make_property_map(scalars),
+                       CGAL::make_property_map(values.prominent_directions),
+                       CGAL::make_property_map(smoothed),
+                       parameters::sigma_along(along->resolve(l))
+                           .sigma_across(across.resolve(l))
+                           .number_of_threads(options.common.threads)
+                           .vertex_normal_map(CGAL::make_property_map(normals)));
+    scalars = std::move(smoothed);
     messages.print("smoothed along the field: sigma " + describe_length(*along, l) + " along, " +
                    describe_length(across, l) + " across");
   }
@@ -59,8 +68,7 @@ int run_color(const Color_options& options) {
   io::Vertex_table table = make_field_table(values);
   const std::string column = scalar_column_name(kind);
   table.set(column, std::vector<float>(scalars.begin(), scalars.end()));  // smoothed if asked
-  table.colors.resize(scalars.size());
-  for (std::size_t v = 0; v < scalars.size(); ++v) table.colors[v] = mapping.color(scalars[v]);
+  table.colors = map_colors(scalars, mapping);
   io::write_mesh(options.output, loaded.mesh, table, io::Write_options{options.input});
 
   if (!loaded.attributes.columns.empty() || !loaded.attributes.colors.empty())

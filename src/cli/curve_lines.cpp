@@ -3,6 +3,8 @@
 
 #include "curve_lines.h"
 
+#include <CGAL/property_map.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -84,9 +86,14 @@ Curve_lines extract_curve_lines(const io::Mesh& mesh, const surface_mesh::Field_
   if ((kind == Curve_type::ridge || kind == Curve_type::demarcating) &&
       r.differential_quantities.jet_degree < 3)
     throw Usage_error(type + " curves need jets of degree 3 or more (--degree)");
-  const Curves_result result = extract_curves(
-      mesh, mesh.points(), kind, values.differential_quantities, values.relief_curvatures,
-      values.relief_strengths, lines.threshold, lines.polylines, std::size_t(options.minimal_segments));
+  const Curves_result result =
+      extract_curves(mesh, lines.polylines,
+                     parameters::curve_type(kind)
+                         .curve_strength_threshold(lines.threshold)
+                         .minimal_curve_segments(std::size_t(options.minimal_segments))
+                         .differential_quantities_map(CGAL::make_property_map(values.differential_quantities))
+                         .relief_curvature_map(CGAL::make_property_map(values.relief_curvatures))
+                         .relief_strength_map(CGAL::make_property_map(values.relief_strengths)));
   std::vector<double> strengths;
   for (const auto& line : lines.polylines)
     strengths.insert(strengths.end(), line.strengths.begin(), line.strengths.end());

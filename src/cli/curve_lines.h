@@ -23,7 +23,7 @@ const std::map<std::string, Curve_type>& curve_type_names();
 /// Options of the extraction.
 struct Curve_line_options {
   double threshold = 0;  ///< 0: the type's default
-  int minimal_segments = int(internal::default_minimal_curve_segments);
+  int minimal_segments = int(Curves_settings{}.minimal_segments);
 };
 /// adds --threshold and --min-segments.
 void add_curve_line_options(CLI::App& command, Curve_line_options& options);

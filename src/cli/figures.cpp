@@ -25,6 +25,14 @@ constexpr Rgb glyph_color{200, 20, 20};
 /// strongly curved mesh has no side to face).
 constexpr double minimal_mean_normal_fraction = 0.2;
 
+/// returns the name of `value` in `names`.
+template <typename Value>
+std::string name_of(const std::map<std::string, Value>& names, Value value) {
+  for (const auto& [name, v] : names)
+    if (v == value) return name;
+  return {};
+}
+
 }  // namespace
 
 const std::map<std::string, Curvature_scalar>& curvature_scalar_names() {
@@ -58,6 +66,9 @@ std::vector<double> curvature_scalars(const surface_mesh::Field_values& values, 
 }
 
 void add_coloring_options(CLI::App& command, Coloring_options& options) {
+  const Coloring_settings defaults;
+  options.transfer = name_of(transfer_names, defaults.transfer);
+  options.colormap = name_of(colormap_names, defaults.colormap);
   command
       .add_option("--lambda", options.lambda,
                   "lambda of the arctan transfer 1/2 + arctan(lambda x)/pi, in inverse units of the scalar "
@@ -76,28 +87,27 @@ void add_coloring_options(CLI::App& command, Coloring_options& options) {
 
 Color_mapping make_mapping(const std::vector<double>& values, const Coloring_options& options,
                            const std::string& what, const Messages& messages) {
-  const Color_map_name map = colormap_names.at(options.colormap);
+  Coloring_settings settings;
+  settings.transfer = transfer_names.at(options.transfer);
+  settings.lambda = options.lambda;
+  settings.colormap = colormap_names.at(options.colormap);
+  const Color_mapping mapping = core::make_color_mapping(values, settings);
   std::ostringstream line;
   line.precision(6);
-  Color_mapping mapping;
-  if (transfer_names.at(options.transfer) == Color_transfer::linear) {
-    mapping = linear_mapping_from_data(values, map);
+  if (mapping.transfer() == Color_transfer::linear)
     line << what << ": linear transfer over [" << mapping.low() << ", " << mapping.high()
          << "] (+-P95 of |x|)";
-  } else {
-    const bool is_from_data = !(options.lambda > 0);
-    mapping = Color_mapping::arctan(is_from_data ? arctan_lambda_from_data(values) : options.lambda, map);
+  else
     line << what << ": arctan transfer, lambda = " << mapping.lambda()
-         << (is_from_data ? " (tan(0.45 pi) / P95 of |x|)" : " (given)");
-  }
+         << (settings.lambda > 0 ? " (given)" : " (tan(0.45 pi) / P95 of |x|)");
   line << ", colour map " << options.colormap;
   messages.print(line.str());
   return mapping;
 }
 
 std::vector<Rgb> map_colors(const std::vector<double>& values, const Color_mapping& mapping) {
-  std::vector<Rgb> colors(values.size());
-  for (std::size_t v = 0; v < values.size(); ++v) colors[v] = mapping.color(values[v]);
+  std::vector<Rgb> colors;
+  core::compute_coloring(values, mapping, colors);
   return colors;
 }
 

@@ -24,18 +24,18 @@ std::string scalar_column_name(Curvature_scalar kind);
 /// returns a curvature scalar of every vertex.
 std::vector<double> curvature_scalars(const surface_mesh::Field_values& values, Curvature_scalar kind);
 
-/// How scalars become colours, as given on the command line.
+/// How scalars become colours, as given on the command line (the fields of `Coloring_settings`).
 struct Coloring_options {
-  double lambda = 0;  ///< 0: chosen from the data
-  std::string transfer = "arctan";
-  std::string colormap = "grey";
+  double lambda = Coloring_settings{}.lambda;
+  std::string transfer;  ///< a name of a `Color_transfer`
+  std::string colormap;  ///< a name of a `Color_map_name`
 };
-/// adds --lambda, --transfer and --colormap.
+/// adds --lambda, --transfer and --colormap, with the defaults of `Coloring_settings`.
 void add_coloring_options(CLI::App& command, Coloring_options& options);
 /// returns the mapping of `values` with `options`, printing the transfer and lambda (and how it was chosen).
 Color_mapping make_mapping(const std::vector<double>& values, const Coloring_options& options,
                            const std::string& what, const Messages& messages);
-/// returns the colour of every value.
+/// returns the colour of every value (`core::compute_coloring`).
 std::vector<Rgb> map_colors(const std::vector<double>& values, const Color_mapping& mapping);
 
 /// The camera and image options, as given on the command line.

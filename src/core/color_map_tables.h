@@ -1,28 +1,27 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_COLOR_MAP_TABLES_H
-#define PROMINENT_INTERNAL_COLOR_MAP_TABLES_H
+#ifndef PROMINENT_SRC_CORE_COLOR_MAP_TABLES_H
+#define PROMINENT_SRC_CORE_COLOR_MAP_TABLES_H
 
-// The table of the perceptually uniform colour map, generated (not copied) from Oklab (B. Ottosson, "A
-// perceptual color space for image processing", 2020: the Oklab-to-linear-sRGB matrices below) and the
-// sRGB transfer function (IEC 61966-2-1). The map runs, like viridis, from dark blue-violet through teal
-// and green to light yellow: Oklab lightness grows linearly with the value, so equal steps of the value
-// are equal steps of perceived lightness, and the hue turns steadily; chroma is lowered where a colour
-// would leave the sRGB gamut.
+// How the table of the perceptually uniform colour map is made (core::uniform_color_table, coloring.cpp):
+// generated (not copied) from Oklab (B. Ottosson, "A perceptual color space for image processing", 2020: the
+// Oklab-to-linear-sRGB matrices below) and the sRGB transfer function (IEC 61966-2-1). The map runs, like
+// viridis, from dark blue-violet through teal and green to light yellow: Oklab lightness grows linearly with
+// the value, so equal steps of the value are equal steps of perceived lightness, and the hue turns steadily;
+// chroma is lowered where a colour would leave the sRGB gamut.
+
+#include <prominent/core/coloring.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 
-namespace prominent::internal {
-
-constexpr double pi = 3.14159265358979323846;
+namespace prominent::core {
 
 /// the uniform map's path in Oklab (lightness L, chroma C, hue h in degrees) from value 0 to value 1.
 constexpr double uniform_lightness_start = 0.32, uniform_lightness_end = 0.93;
 constexpr double uniform_hue_start = 290.0, uniform_hue_end = 100.0;
 constexpr double uniform_chroma_start = 0.10, uniform_chroma_end = 0.17;
-constexpr std::size_t uniform_table_size = 256;
 /// bisection steps of the gamut reduction of the chroma (2^-30 of the chroma: far below 8-bit steps).
 constexpr int gamut_bisection_steps = 30;
 
@@ -61,24 +60,6 @@ inline std::array<double, 3> in_gamut_color(double L, double chroma, double hue)
   return at(low);
 }
 
-/// returns the 256 colours of the uniform map (computed once).
-inline const std::array<std::array<std::uint8_t, 3>, uniform_table_size>& uniform_color_table() {
-  static const auto table = [] {
-    std::array<std::array<std::uint8_t, 3>, uniform_table_size> t{};
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const double f = double(i) / double(t.size() - 1);
-      const double L = uniform_lightness_start + f * (uniform_lightness_end - uniform_lightness_start);
-      const double C = uniform_chroma_start + f * (uniform_chroma_end - uniform_chroma_start);
-      const double h = (uniform_hue_start + f * (uniform_hue_end - uniform_hue_start)) * pi / 180.0;
-      const auto rgb = in_gamut_color(L, C, h);
-      for (int c = 0; c < 3; ++c)
-        t[i][c] = static_cast<std::uint8_t>(std::lround(255.0 * srgb_encode(rgb[c])));
-    }
-    return t;
-  }();
-  return table;
-}
+}  // namespace prominent::core
 
-}  // namespace prominent::internal
-
-#endif  // PROMINENT_INTERNAL_COLOR_MAP_TABLES_H
+#endif  // PROMINENT_SRC_CORE_COLOR_MAP_TABLES_H

@@ -1,0 +1,63 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+// Smoothing along the feature lines of a direction field (see prominent/core/along_field.h).
+
+#include <prominent/core/along_field.h>
+#include <prominent/internal/flat_mesh.h>
+#include <prominent/internal/parallel.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace prominent::core {
+
+void average_along_directions(const Array_mesh& mesh, const std::vector<double>& values,
+                              const std::vector<Eigen::Vector3d>& across,
+                              const std::vector<Eigen::Vector3d>& normals, double sigma_along,
+                              double sigma_across, double reach, int threads, std::vector<double>& out) {
+  using internal::Neighborhood_gatherer;
+  using internal::Thread_local;
+  const std::size_t n = mesh.size();
+  out.resize(n);
+  const double along_weight = 1 / (2 * sigma_along * sigma_along);
+  const double across_weight = 1 / (2 * sigma_across * sigma_across);
+  Thread_local<Neighborhood_gatherer> gatherers([n] { return Neighborhood_gatherer(n); });
+  Thread_local<std::vector<Index>> neighborhoods([] { return std::vector<Index>(); });
+  internal::parallel_for_each_index(n, threads, {}, [&](std::size_t i) {
+    out[i] = values[i];
+    const Eigen::Vector3d& s = across[i];
+    if (s.isZero() || normals[i].isZero()) return;
+    const Eigen::Vector3d along = normals[i].cross(s).normalized();
+    std::vector<Index>& neighbors = neighborhoods.local();
+    gatherers.local().gather_ball(mesh, Index(i), reach * sigma_along, neighbors);
+    double sum = 0, weights = 0;
+    for (Index q : neighbors) {
+      const Eigen::Vector3d d = mesh.points[q] - mesh.points[i];
+      const double a = d.dot(along), c = d.dot(s);
+      const double w = std::exp(-(a * a * along_weight + c * c * across_weight));
+      sum += w * values[q];
+      weights += w;
+    }
+    if (weights > 0 && std::isfinite(sum)) out[i] = sum / weights;
+  });
+}
+
+std::vector<double> smooth_along_field(const Array_mesh& mesh, const std::vector<double>& values,
+                                       const std::vector<Eigen::Vector3d>& directions,
+                                       const std::vector<Eigen::Vector3d>& normals,
+                                       const Along_field_settings& settings) {
+  std::vector<Eigen::Vector3d> area_weighted;
+  if (normals.empty()) {
+    area_weighted.resize(mesh.size());
+    for (std::size_t i = 0; i < mesh.size(); ++i)
+      area_weighted[i] = area_weighted_vertex_normal(mesh, Index(i));
+  }
+  const double l = mesh.median_edge_length;
+  std::vector<double> out;
+  average_along_directions(mesh, values, directions, normals.empty() ? area_weighted : normals,
+                           settings.sigma_along.resolve(l), settings.sigma_across.resolve(l), settings.reach,
+                           settings.threads, out);
+  return out;
+}
+
+}  // namespace prominent::core
