@@ -38,7 +38,7 @@ template <typename Kernel>
 double curvature_scalar(const Differential_quantities<Kernel>& dq, Curvature_scalar kind,
                         const typename Kernel::Vector_3& prominent_direction) {
   return curvature_scalar(internal::to_jet_quantities(dq), kind,
-                          internal::to_eigen_vector(prominent_direction));
+                          internal::to_double_vector(prominent_direction));
 }
 
 /// colors every vertex of `tmesh`: `color_map[v] = mapping.color(scalar_map[v])`, with the mapping given
