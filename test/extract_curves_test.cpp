@@ -120,7 +120,8 @@ TEST(ExtractCurves, RidgeAndValleyAtTheCrest) {
   for (const double sign : {1.0, -1.0}) {
     const Mesh mesh = make_grid(10, 40, [sign](double x, double) { return sign * 2 * std::exp(-x * x / 8); });
     prominent::Differential_quantities_result result;
-    const auto quantities = prominent::surface_mesh::estimate_curvature(mesh, {}, result);
+    const auto quantities = prominent::surface_mesh::to_kernel_quantities(
+        prominent::surface_mesh::estimate_curvature(mesh, {}, result));
     Polylines lines;
     const auto type = sign > 0 ? prominent::Curve_type::ridge : prominent::Curve_type::valley;
     const auto quantity_map = CGAL::make_property_map(quantities);

@@ -91,11 +91,9 @@ std::vector<double> restrict_to(const std::vector<double>& values, const std::ve
 }
 
 /// returns the scalar `kind` (not prominent) of jets.
-std::vector<double> jet_scalar(
-    const std::vector<prominent::Differential_quantities<prominent::surface_mesh::Kernel>>& dq,
-    Curvature_scalar kind) {
+std::vector<double> jet_scalar(const std::vector<prominent::Jet_quantities>& dq, Curvature_scalar kind) {
   std::vector<double> out(dq.size());
-  const prominent::surface_mesh::Kernel::Vector_3 unused(1, 0, 0);
+  const Eigen::Vector3d unused(1, 0, 0);
   for (std::size_t v = 0; v < dq.size(); ++v) out[v] = prominent::curvature_scalar(dq[v], kind, unused);
   return out;
 }
@@ -172,7 +170,7 @@ int main(int argc, char** argv) {
         if (!values.result.is_solved) throw std::runtime_error("the field solve failed on " + family);
         const double prominent_score =
             spearman(restrict_to(values.prominent_curvatures, relief_vertices), truth);
-        std::vector<prominent::surface_mesh::Kernel::Vector_3> normals;
+        std::vector<Eigen::Vector3d> normals;
         for (const auto& q : values.differential_quantities) normals.push_back(q.normal);
         const double l = values.result.median_edge_length;
         std::vector<double> smoothed(values.prominent_curvatures.size());

@@ -6,7 +6,7 @@
 // mappings and the settings are in core/coloring.h.
 
 #include <prominent/core/coloring.h>
-#include <prominent/internal/jet_quantities_conversion.h>
+#include <prominent/differential_quantities.h>
 #include <prominent/internal/named_parameter_tools.h>
 #include <prominent/parameters.h>
 
@@ -37,8 +37,9 @@ Color_mapping linear_mapping_from_data(const Range& values, Color_map_name map =
 template <typename Kernel>
 double curvature_scalar(const Differential_quantities<Kernel>& dq, Curvature_scalar kind,
                         const typename Kernel::Vector_3& prominent_direction) {
-  return curvature_scalar(internal::to_jet_quantities(dq), kind,
-                          internal::to_double_vector(prominent_direction));
+  const Eigen::Vector3d s(CGAL::to_double(prominent_direction.x()), CGAL::to_double(prominent_direction.y()),
+                          CGAL::to_double(prominent_direction.z()));
+  return curvature_scalar(to_jet_quantities(dq), kind, s);
 }
 
 /// colors every vertex of `tmesh`: `color_map[v] = mapping.color(scalar_map[v])`, with the mapping given

@@ -6,7 +6,7 @@
 // demarcating curves; the method and the settings are in core/curves.h.
 
 #include <prominent/core/curves.h>
-#include <prominent/internal/jet_quantities_conversion.h>
+#include <prominent/differential_quantities.h>
 #include <prominent/internal/mesh_copy.h>
 #include <prominent/internal/named_parameter_tools.h>
 #include <prominent/parameters.h>
@@ -42,6 +42,16 @@ Mesh_copy<TriangleMesh> copy_mesh_of(const TriangleMesh& tmesh, const NamedParam
   using parameters::get_parameter;
   return copy_mesh(tmesh, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                            get_const_property_map(CGAL::vertex_point, tmesh)));
+}
+
+/// returns the jet `q` in double precision, whether it is a `Jet_quantities` or a
+/// `Differential_quantities<Kernel>`.
+inline const Jet_quantities& as_jet_quantities(const Jet_quantities& q) {
+  return q;
+}
+template <typename Kernel>
+Jet_quantities as_jet_quantities(const Differential_quantities<Kernel>& q) {
+  return to_jet_quantities(q);
 }
 
 /// appends the core's `polylines` to `out`, their points as `Point`.
@@ -87,11 +97,11 @@ Curves_result extract_zero_crossing_curves(const TriangleMesh& tmesh, const Samp
 
 /// appends to `polylines` the curves of the family `curve_type` (default relief edges) of `tmesh`, from
 /// per-vertex input maps given as named parameters: `differential_quantities_map` (jets,
-/// `Differential_quantities<Kernel>`, degree 3, for ridges, valleys and demarcating curves), or
-/// `relief_curvature_map` (kappa(g)) and `relief_strength_map` for relief edges.
-/// \tparam TriangleMesh a model of `FaceListGraph`; triangles only
-/// \tparam Point a point type constructible from three doubles (e.g. the point type of the mesh)
-/// \param np accepts `curve_type`, `curve_strength_threshold`, `minimal_curve_segments` (see
+/// `Differential_quantities<Kernel>` or `Jet_quantities`, degree 3, for ridges, valleys and demarcating
+/// curves), or `relief_curvature_map` (kappa(g)) and `relief_strength_map` for relief edges. \tparam
+/// TriangleMesh a model of `FaceListGraph`; triangles only \tparam Point a point type constructible from
+/// three doubles (e.g. the point type of the mesh) \param np accepts `curve_type`,
+/// `curve_strength_threshold`, `minimal_curve_segments` (see
 ///        `Curves_settings`), the input maps above and `vertex_point_map`
 /// \pre the input maps of the chosen family are given
 template <typename TriangleMesh, typename Point,
@@ -106,7 +116,7 @@ Curves_result extract_curves(const TriangleMesh& tmesh, std::vector<Feature_poly
   if constexpr (internal::has_parameter<NamedParameters, internal_np::differential_quantities_map_t>()) {
     const auto map = get_parameter(np, internal_np::differential_quantities_map);
     quantities.reserve(copy.size());
-    for (const auto v : copy.vertices) quantities.push_back(internal::to_jet_quantities(get(map, v)));
+    for (const auto v : copy.vertices) quantities.push_back(internal::as_jet_quantities(get(map, v)));
   }
   if constexpr (internal::has_parameter<NamedParameters, internal_np::relief_curvature_map_t>())
     relief_curvatures =
