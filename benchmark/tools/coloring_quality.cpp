@@ -23,6 +23,8 @@
 #include "relief_mesh.h"
 #include "synthetic/synthetic_relief.h"
 
+#include <CGAL/property_map.h>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -89,11 +91,9 @@ std::vector<double> restrict_to(const std::vector<double>& values, const std::ve
 }
 
 /// returns the scalar `kind` (not prominent) of jets.
-std::vector<double> jet_scalar(
-    const std::vector<prominent::Differential_quantities<prominent::surface_mesh::Kernel>>& dq,
-    Curvature_scalar kind) {
+std::vector<double> jet_scalar(const std::vector<prominent::Jet_quantities>& dq, Curvature_scalar kind) {
   std::vector<double> out(dq.size());
-  const prominent::surface_mesh::Kernel::Vector_3 unused(1, 0, 0);
+  const Eigen::Vector3d unused(1, 0, 0);
   for (std::size_t v = 0; v < dq.size(); ++v) out[v] = prominent::curvature_scalar(dq[v], kind, unused);
   return out;
 }
@@ -170,12 +170,17 @@ int main(int argc, char** argv) {
         if (!values.result.is_solved) throw std::runtime_error("the field solve failed on " + family);
         const double prominent_score =
             spearman(restrict_to(values.prominent_curvatures, relief_vertices), truth);
-        std::vector<prominent::surface_mesh::Kernel::Vector_3> normals;
+        std::vector<Eigen::Vector3d> normals;
         for (const auto& q : values.differential_quantities) normals.push_back(q.normal);
         const double l = values.result.median_edge_length;
-        const std::vector<double> smoothed = prominent::smooth_along_field(
-            mesh, mesh.points(), values.prominent_curvatures, values.prominent_directions, normals,
-            along_sigma * l, across_sigma * l, threads);
+        std::vector<double> smoothed(values.prominent_curvatures.size());
+        prominent::smooth_along_field(mesh, CGAL::make_property_map(values.prominent_curvatures),
+                                      CGAL::make_property_map(values.prominent_directions),
+                                      CGAL::make_property_map(smoothed),
+                                      prominent::parameters::sigma_along(along_sigma * l)
+                                          .sigma_across(across_sigma * l)
+                                          .number_of_threads(threads)
+                                          .vertex_normal_map(CGAL::make_property_map(normals)));
         const double smoothed_score = spearman(restrict_to(smoothed, relief_vertices), truth);
         // prominent at its own best ring count (the same oracle as the baselines')
         double best_prominent = prominent_score;
