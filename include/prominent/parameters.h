@@ -8,9 +8,7 @@
 //
 // Every length parameter takes a `prominent::Length` (see length.h): `edge_lengths(2.5)` is 2.5 times
 // the median edge length `l` of the mesh, `absolute_length(0.1)` is in mesh units; a plain number is
-// taken as absolute.
-
-#include <prominent/length.h>
+// taken as absolute. (Every algorithm header includes length.h with its settings.)
 
 #include <CGAL/Named_function_parameters.h>
 

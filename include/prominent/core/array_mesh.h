@@ -9,6 +9,7 @@
 // vertex array and a triangle array.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cmath>
