@@ -7,7 +7,7 @@
 
 #include "relief_mesh.h"
 
-#include <prominent/internal/flat_mesh.h>
+#include "core/neighborhood.h"
 
 #include <CGAL/Eigen_svd.h>
 #include <CGAL/Monge_via_jet_fitting.h>
@@ -44,14 +44,13 @@ void jet_fitting(benchmark::State& state) {
 void plain_cgal_jet_fitting(benchmark::State& state) {
   const Mesh& mesh = relief_mesh(std::size_t(state.range(0)));
   using Local_kernel = CGAL::Simple_cartesian<double>;
-  const auto flat = prominent::internal::make_flat_mesh(
-      mesh, mesh.points(), get(CGAL::dynamic_vertex_property_t<prominent::internal::Index>(), mesh));
+  const prominent::Array_mesh flat = prominent::io::to_array_mesh(mesh);
   prominent::internal::Neighborhood_gatherer gatherer(flat.size());
-  std::vector<prominent::internal::Index> ring;
+  std::vector<prominent::Index> ring;
   std::vector<Local_kernel::Point_3> points;
   for (auto _ : state) {
     double checksum = 0;
-    for (prominent::internal::Index i = 0; i < flat.size(); ++i) {
+    for (prominent::Index i = 0; i < flat.size(); ++i) {
       gatherer.gather_rings(flat, i, 2, ring);
       if (ring.size() < 11) continue;
       points.clear();

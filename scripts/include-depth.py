@@ -30,8 +30,12 @@ def chain(name, seen=()):
     cache[name] = best
     return best
 
-def is_algorithm(name):  # a public header directly under include/prominent/
-    return name.count('/') == 1 and name not in ('prominent/parameters.h', 'prominent/length.h')
+# public headers that hold value types only (no algorithm): including them reaches no helper
+value_headers = ('prominent/parameters.h', 'prominent/length.h', 'prominent/differential_quantities.h',
+                 'prominent/Normal_equations_svd_traits.h')
+
+def is_algorithm(name):  # a public algorithm header: directly under include/prominent/
+    return name.count('/') == 1 and name not in value_headers
 
 failed = False
 publics = sorted('prominent/' + f for f in os.listdir(os.path.join(root, 'prominent')) if f.endswith('.h'))

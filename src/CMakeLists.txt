@@ -5,7 +5,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 
-file(GLOB library_sources CONFIGURE_DEPENDS core/*.cpp io/*.cpp render/*.cpp surface_mesh/*.cpp)
+file(GLOB library_sources CONFIGURE_DEPENDS core/*.cpp io/*.cpp render/*.cpp)
 add_library(prominent_objects OBJECT ${library_sources})
 set_target_properties(prominent_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(prominent_objects PUBLIC

@@ -3,9 +3,10 @@
 // curves, the strength threshold), one relief-edge polyline at a straight step within a stated distance,
 // and a ridge and a valley at the crest of a Gaussian ridge.
 
+#include <prominent/core/prominent_field.h>
+#include <prominent/estimate_differential_quantities.h>
 #include <prominent/extract_curves.h>
-#include <prominent/surface_mesh/compute_field.h>
-#include <prominent/surface_mesh/estimate_curvature.h>
+#include <prominent/io/mesh_io.h>
 
 #include "support/test_meshes.h"
 
@@ -17,7 +18,7 @@
 
 namespace {
 
-using Mesh = prominent::surface_mesh::Mesh;
+using Mesh = prominent::io::Mesh;
 using Point = Mesh::Point;
 using Polylines = std::vector<prominent::Feature_polyline<Point>>;
 
@@ -94,8 +95,8 @@ TEST(ExtractCurves, StepEdgeGivesOneReliefEdgeAtTheStep) {
   const Mesh mesh = make_grid(step_half_size, step_cells, [](double x, double) {
     return step_height * 0.5 * (1 - std::tanh(x / step_width));
   });
-  const prominent::surface_mesh::Field_values values =
-      prominent::surface_mesh::compute_field(mesh, prominent::surface_mesh::Field_settings{});
+  const prominent::Field_values values = prominent::core::compute_prominent_field(
+      prominent::io::to_array_mesh(mesh), prominent::Field_settings{});
   ASSERT_TRUE(values.result.is_solved);
   Polylines lines;
   prominent::extract_curves(mesh, lines,
@@ -119,9 +120,9 @@ TEST(ExtractCurves, StepEdgeGivesOneReliefEdgeAtTheStep) {
 TEST(ExtractCurves, RidgeAndValleyAtTheCrest) {
   for (const double sign : {1.0, -1.0}) {
     const Mesh mesh = make_grid(10, 40, [sign](double x, double) { return sign * 2 * std::exp(-x * x / 8); });
-    prominent::Differential_quantities_result result;
-    const auto quantities = prominent::surface_mesh::to_kernel_quantities(
-        prominent::surface_mesh::estimate_curvature(mesh, {}, result));
+    std::vector<prominent::Differential_quantities<prominent::io::Kernel>> quantities(
+        mesh.number_of_vertices());
+    prominent::estimate_differential_quantities(mesh, CGAL::make_property_map(quantities));
     Polylines lines;
     const auto type = sign > 0 ? prominent::Curve_type::ridge : prominent::Curve_type::valley;
     const auto quantity_map = CGAL::make_property_map(quantities);

@@ -17,9 +17,9 @@
 #include <CLI/CLI.hpp>
 
 #include "prominent/compute_coloring.h"
+#include "prominent/core/differential_quantities.h"
+#include "prominent/core/prominent_field.h"
 #include "prominent/smooth_along_field.h"
-#include "prominent/surface_mesh/compute_field.h"
-#include "prominent/surface_mesh/estimate_curvature.h"
 #include "relief_mesh.h"
 #include "synthetic/synthetic_relief.h"
 
@@ -160,11 +160,11 @@ int main(int argc, char** argv) {
           if (relief.is_feature[v]) relief_vertices.push_back(v);
         const std::vector<double> truth = restrict_to(relief.curvatures, relief_vertices);
 
-        prominent::surface_mesh::Field_settings settings;
+        prominent::Field_settings settings;
         settings.threads = threads;
         const auto start = std::chrono::steady_clock::now();
-        const prominent::surface_mesh::Field_values values =
-            prominent::surface_mesh::compute_field(mesh, settings);
+        const prominent::Field_values values =
+            prominent::core::compute_prominent_field(prominent::io::to_array_mesh(mesh), settings);
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!values.result.is_solved) throw std::runtime_error("the field solve failed on " + family);
@@ -187,9 +187,10 @@ int main(int argc, char** argv) {
         int best_prominent_rings = settings.rings;
         for (int rings : baseline_rings) {
           if (rings == settings.rings) continue;
-          prominent::surface_mesh::Field_settings other_settings = settings;
+          prominent::Field_settings other_settings = settings;
           other_settings.rings = rings;
-          const auto other = prominent::surface_mesh::compute_field(mesh, other_settings);
+          const auto other =
+              prominent::core::compute_prominent_field(prominent::io::to_array_mesh(mesh), other_settings);
           if (!other.result.is_solved) continue;
           const double score = spearman(restrict_to(other.prominent_curvatures, relief_vertices), truth);
           if (score > best_prominent) best_prominent = score, best_prominent_rings = rings;
@@ -200,12 +201,12 @@ int main(int argc, char** argv) {
         const std::array<Curvature_scalar, 3> kinds = {Curvature_scalar::mean, Curvature_scalar::maximal,
                                                        Curvature_scalar::maximal_signed};
         for (int rings : baseline_rings) {
-          prominent::surface_mesh::Curvature_settings cs;
+          prominent::Differential_quantities_settings cs;
           cs.rings = rings;
           cs.threads = threads;
-          prominent::Differential_quantities_result r;
-          const auto dq = rings == settings.rings ? values.differential_quantities
-                                                  : prominent::surface_mesh::estimate_curvature(mesh, cs, r);
+          std::vector<prominent::Jet_quantities> dq = values.differential_quantities;
+          if (rings != settings.rings)
+            prominent::core::estimate_differential_quantities(prominent::io::to_array_mesh(mesh), cs, dq);
           for (std::size_t k = 0; k < kinds.size(); ++k) {
             const double score = spearman(restrict_to(jet_scalar(dq, kinds[k]), relief_vertices), truth);
             if (rings == settings.rings) same_jets[k] = score;

@@ -12,7 +12,7 @@
 //   normals point outwards (the sign therefore follows the mesh orientation);
 // - (t1, t2, normal) is a right-handed orthonormal frame: t2 = normal x t1.
 
-#include <prominent/core/differential_quantities.h>
+#include <prominent/core/field_types.h>
 
 #include <CGAL/number_utils.h>
 

@@ -33,14 +33,14 @@ int run_color(const Color_options& options) {
   check_output_path(options.output, options.input, {".ply"});
   const Messages messages(options.common.is_quiet);
   const Thread_limit thread_limit(options.common.threads);
-  const surface_mesh::Field_settings settings = resolve_field_settings(options.chain, options.common.threads);
+  const Field_settings settings = resolve_field_settings(options.chain, options.common.threads);
   const std::optional<Length> along =
       options.smooth_along.empty() ? std::nullopt : std::optional<Length>(parse_length(options.smooth_along));
   const Length across = parse_length(options.smooth_across);
   Loaded_mesh loaded = load_mesh(options.input, messages);
 
   const auto start = std::chrono::steady_clock::now();
-  const surface_mesh::Field_values values = run_field_chain(loaded.mesh, options.input, settings, messages);
+  const Field_values values = run_field_chain(loaded.mesh, options.input, settings, messages);
   const Curvature_scalar kind = curvature_scalar_names().at(options.method);
   std::vector<double> scalars = curvature_scalars(values, kind);
   if (along) {

@@ -29,13 +29,11 @@ int run_compare(const Compare_options& options) {
   check_output_path(options.output, options.input, {".png"});
   const Messages messages(options.common.is_quiet);
   const Thread_limit thread_limit(options.common.threads);
-  const surface_mesh::Field_settings field_settings =
-      resolve_field_settings(options.chain, options.common.threads);
+  const Field_settings field_settings = resolve_field_settings(options.chain, options.common.threads);
   Loaded_mesh loaded = load_mesh(options.input, messages);
   const render::Render_settings settings =
       resolve_render_settings(options.view, loaded.mesh, options.common.threads);
-  const surface_mesh::Field_values values =
-      run_field_chain(loaded.mesh, options.input, field_settings, messages);
+  const Field_values values = run_field_chain(loaded.mesh, options.input, field_settings, messages);
 
   const auto start = std::chrono::steady_clock::now();
   render::Scene scene = make_scene(loaded.mesh);

@@ -4,7 +4,7 @@
 
 #include "common.h"
 
-#include <prominent/surface_mesh/estimate_curvature.h>
+#include <prominent/core/differential_quantities.h>
 
 #include <memory>
 #include <sstream>
@@ -16,7 +16,7 @@ namespace {
 struct Curvature_options {
   std::string input;
   std::string output;
-  surface_mesh::Curvature_settings settings;  ///< the library's defaults, overridden by the options
+  Differential_quantities_settings settings;  ///< the library's defaults, overridden by the options
   std::string radius;
   bool use_cgal_svd = false;
   Common_options common;
@@ -67,7 +67,7 @@ int run_curvature(const Curvature_options& options) {
   const Thread_limit thread_limit(options.common.threads);
   Loaded_mesh loaded = load_mesh(options.input, messages);
 
-  surface_mesh::Curvature_settings settings = options.settings;
+  Differential_quantities_settings settings = options.settings;
   if (!options.radius.empty()) settings.radius = parse_length(options.radius);
   if (options.use_cgal_svd) settings.solver = Jet_solver::cgal_svd;
   settings.threads = options.common.threads;
@@ -77,7 +77,7 @@ int run_curvature(const Curvature_options& options) {
   {
     Progress progress("curvature", messages.shows_progress());
     settings.progress = [&progress](double fraction) { progress.update(fraction); };
-    quantities = surface_mesh::estimate_curvature(loaded.mesh, settings, result);
+    result = core::estimate_differential_quantities(io::to_array_mesh(loaded.mesh), settings, quantities);
   }
   const double seconds = seconds_since(start);
   if (quantities.size() != loaded.mesh.number_of_vertices())

@@ -30,14 +30,12 @@ int run_curves(const Curves_options& options) {
   check_output_path(options.output, options.input, {".svg", ".ply"});
   const Messages messages(options.common.is_quiet);
   const Thread_limit thread_limit(options.common.threads);
-  const surface_mesh::Field_settings field_settings =
-      resolve_field_settings(options.chain, options.common.threads);
+  const Field_settings field_settings = resolve_field_settings(options.chain, options.common.threads);
   Loaded_mesh loaded = load_mesh(options.input, messages);
   View_options view = options.view;
   view.supersampling = 1;  // the SVG's coordinates are the rendering's pixels
   const render::Render_settings settings = resolve_render_settings(view, loaded.mesh, options.common.threads);
-  const surface_mesh::Field_values values =
-      run_field_chain(loaded.mesh, options.input, field_settings, messages);
+  const Field_values values = run_field_chain(loaded.mesh, options.input, field_settings, messages);
   const Curve_lines lines = extract_curve_lines(loaded.mesh, values, options.type, options.lines, messages);
 
   std::string extension = std::filesystem::path(options.output).extension().string();

@@ -47,15 +47,14 @@ int run_render(const Render_options& options) {
   check_output_path(options.output, options.input, {".png"});
   const Messages messages(options.common.is_quiet);
   const Thread_limit thread_limit(options.common.threads);
-  const surface_mesh::Field_settings field_settings =
-      resolve_field_settings(options.chain, options.common.threads);
+  const Field_settings field_settings = resolve_field_settings(options.chain, options.common.threads);
   Loaded_mesh loaded = load_mesh(options.input, messages);
   render::Render_settings settings =
       resolve_render_settings(options.view, loaded.mesh, options.common.threads);
   const std::size_t n = loaded.mesh.number_of_vertices();
 
-  std::optional<surface_mesh::Field_values> field;
-  const auto field_values = [&]() -> const surface_mesh::Field_values& {
+  std::optional<Field_values> field;
+  const auto field_values = [&]() -> const Field_values& {
     if (!field) field = run_field_chain(loaded.mesh, options.input, field_settings, messages);
     return *field;
   };
@@ -90,9 +89,10 @@ int run_render(const Render_options& options) {
   render::Scene scene = make_scene(loaded.mesh, std::move(colors));
   render::Rendering rendering = render::render(scene, settings);
   if (options.has_field) {
-    std::vector<surface_mesh::Kernel::Vector_3> directions = stored_directions(loaded.attributes, n);
+    std::vector<io::Kernel::Vector_3> directions = stored_directions(loaded.attributes, n);
     if (directions.empty())
-      directions = surface_mesh::to_kernel_vectors(field_values().prominent_directions);
+      for (const Eigen::Vector3d& d : field_values().prominent_directions)
+        directions.emplace_back(d.x(), d.y(), d.z());
     else
       messages.print("field: the input's prominent_x, prominent_y, prominent_z");
     const auto glyphs =

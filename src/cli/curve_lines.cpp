@@ -62,9 +62,8 @@ void add_curve_line_options(CLI::App& command, Curve_line_options& options) {
       ->capture_default_str();
 }
 
-Curve_lines extract_curve_lines(const io::Mesh& mesh, const surface_mesh::Field_values& values,
-                                const std::string& type, const Curve_line_options& options,
-                                const Messages& messages) {
+Curve_lines extract_curve_lines(const io::Mesh& mesh, const Field_values& values, const std::string& type,
+                                const Curve_line_options& options, const Messages& messages) {
   const Curve_type kind = curve_type_names().at(type);
   const Prominent_field_result& r = values.result;
   Curve_lines lines;

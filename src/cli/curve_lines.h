@@ -7,9 +7,10 @@
 
 #include "common.h"
 
+#include <prominent/core/prominent_field.h>
 #include <prominent/extract_curves.h>
+#include <prominent/io/mesh_io.h>
 #include <prominent/render/render.h>
-#include <prominent/surface_mesh/compute_field.h>
 
 #include <map>
 #include <string>
@@ -36,9 +37,8 @@ struct Curve_lines {
 };
 
 /// extracts the curves `type` (a key of `curve_type_names`) of `mesh` from its field chain's values.
-Curve_lines extract_curve_lines(const io::Mesh& mesh, const surface_mesh::Field_values& values,
-                                const std::string& type, const Curve_line_options& options,
-                                const Messages& messages);
+Curve_lines extract_curve_lines(const io::Mesh& mesh, const Field_values& values, const std::string& type,
+                                const Curve_line_options& options, const Messages& messages);
 
 /// returns the stroke width in pixels of a curve piece of strength `strength`.
 double stroke_width(const Curve_lines& lines, double strength);

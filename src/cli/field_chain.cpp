@@ -237,7 +237,7 @@ Field_values run_field_chain(const io::Mesh& mesh, const std::string& input, con
     Progress progress("field", messages.shows_progress());
     Field_settings with_progress = settings;
     with_progress.progress = [&progress](double fraction) { progress.update(fraction); };
-    values = surface_mesh::compute_field(mesh, with_progress);
+    values = core::compute_prominent_field(io::to_array_mesh(mesh), with_progress);
   }
   const Prominent_field_result& result = values.result;
   if (values.prominent_directions.size() != mesh.number_of_vertices())

@@ -7,7 +7,8 @@
 
 #include "common.h"
 
-#include <prominent/surface_mesh/compute_field.h>
+#include <prominent/core/prominent_field.h>
+#include <prominent/io/mesh_io.h>
 
 #include <limits>
 #include <map>

@@ -58,7 +58,7 @@ std::string scalar_column_name(Curvature_scalar kind) {
   return "curvature";
 }
 
-std::vector<double> curvature_scalars(const surface_mesh::Field_values& values, Curvature_scalar kind) {
+std::vector<double> curvature_scalars(const Field_values& values, Curvature_scalar kind) {
   std::vector<double> scalars(values.differential_quantities.size());
   for (std::size_t v = 0; v < scalars.size(); ++v)
     scalars[v] = curvature_scalar(values.differential_quantities[v], kind, values.prominent_directions[v]);
@@ -243,7 +243,7 @@ render::Scene make_scene(const io::Mesh& mesh, std::vector<Rgb> colors) {
 }
 
 std::vector<render::Segment> field_glyphs(const render::Rendering& rendering, const io::Mesh& mesh,
-                                          const std::vector<surface_mesh::Kernel::Vector_3>& directions,
+                                          const std::vector<io::Kernel::Vector_3>& directions,
                                           double spacing) {
   const render::Camera& camera = rendering.camera;
   const int columns = std::max(1, int(rendering.image.width / spacing));
@@ -268,9 +268,9 @@ std::vector<render::Segment> field_glyphs(const render::Rendering& rendering, co
     const auto& p = mesh.point(io::Mesh::Vertex_index(std::uint32_t(v)));
     const auto& d = directions[std::size_t(v)];
     // Scale so that the glyph's projection on the view plane is 0.8 spacing long.
-    const double in_plane = std::hypot(
-        d * surface_mesh::Kernel::Vector_3(camera.right()[0], camera.right()[1], camera.right()[2]),
-        d * surface_mesh::Kernel::Vector_3(camera.up()[0], camera.up()[1], camera.up()[2]));
+    const double in_plane =
+        std::hypot(d * io::Kernel::Vector_3(camera.right()[0], camera.right()[1], camera.right()[2]),
+                   d * io::Kernel::Vector_3(camera.up()[0], camera.up()[1], camera.up()[2]));
     if (!(in_plane > 0.2)) continue;  // nearly along the view: no readable direction
     const double half = 0.4 * spacing / camera.pixels_per_unit() / in_plane;
     render::Segment s;
@@ -284,15 +284,15 @@ std::vector<render::Segment> field_glyphs(const render::Rendering& rendering, co
   return glyphs;
 }
 
-std::vector<surface_mesh::Kernel::Vector_3> stored_directions(const io::Vertex_table& attributes,
-                                                              std::size_t vertices) {
+std::vector<io::Kernel::Vector_3> stored_directions(const io::Vertex_table& attributes,
+                                                    std::size_t vertices) {
   const auto* x = attributes.find("prominent_x");
   const auto* y = attributes.find("prominent_y");
   const auto* z = attributes.find("prominent_z");
   if (!x || !y || !z || x->values.size() != vertices || y->values.size() != vertices ||
       z->values.size() != vertices)
     return {};
-  std::vector<surface_mesh::Kernel::Vector_3> directions(vertices);
+  std::vector<io::Kernel::Vector_3> directions(vertices);
   for (std::size_t v = 0; v < vertices; ++v) directions[v] = {x->values[v], y->values[v], z->values[v]};
   return directions;
 }

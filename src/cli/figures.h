@@ -8,8 +8,9 @@
 #include "common.h"
 
 #include <prominent/compute_coloring.h>
+#include <prominent/core/prominent_field.h>
+#include <prominent/io/mesh_io.h>
 #include <prominent/render/render.h>
-#include <prominent/surface_mesh/compute_field.h>
 
 #include <map>
 #include <string>
@@ -22,7 +23,7 @@ const std::map<std::string, Curvature_scalar>& curvature_scalar_names();
 /// returns the PLY column of a curvature scalar: prominent_curvature, mean_curvature, ...
 std::string scalar_column_name(Curvature_scalar kind);
 /// returns a curvature scalar of every vertex.
-std::vector<double> curvature_scalars(const surface_mesh::Field_values& values, Curvature_scalar kind);
+std::vector<double> curvature_scalars(const Field_values& values, Curvature_scalar kind);
 
 /// How scalars become colours, as given on the command line (the fields of `Coloring_settings`).
 struct Coloring_options {
@@ -72,13 +73,12 @@ render::Scene make_scene(const io::Mesh& mesh, std::vector<Rgb> colors = {});
 /// returns field glyphs: at most one visible vertex per square cell of `spacing` pixels (the one nearest
 /// the cell's centre), a segment along its direction 0.8 `spacing` pixels long (in the view plane).
 std::vector<render::Segment> field_glyphs(const render::Rendering& rendering, const io::Mesh& mesh,
-                                          const std::vector<surface_mesh::Kernel::Vector_3>& directions,
+                                          const std::vector<io::Kernel::Vector_3>& directions,
                                           double spacing);
 
 /// returns the prominent directions stored in `attributes` (prominent_x, _y, _z, as `prominent field`
 /// writes them), or an empty vector.
-std::vector<surface_mesh::Kernel::Vector_3> stored_directions(const io::Vertex_table& attributes,
-                                                              std::size_t vertices);
+std::vector<io::Kernel::Vector_3> stored_directions(const io::Vertex_table& attributes, std::size_t vertices);
 
 }  // namespace prominent::cli
 

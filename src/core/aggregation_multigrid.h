@@ -21,7 +21,7 @@
 // like Eigen's ConjugateGradient, the preconditioner keeps a view of it: it must outlive the solves. A
 // compressed column-major matrix is read in place, as the rows of its conjugate (it is Hermitian).
 
-#include <prominent/internal/parallel.h>
+#include "core/parallel.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>

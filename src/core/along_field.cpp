@@ -2,8 +2,8 @@
 // Smoothing along the feature lines of a direction field (see prominent/core/along_field.h).
 
 #include <prominent/core/along_field.h>
-#include <prominent/internal/flat_mesh.h>
-#include <prominent/internal/parallel.h>
+#include "core/neighborhood.h"
+#include "core/parallel.h"
 
 #include <Eigen/Geometry>
 

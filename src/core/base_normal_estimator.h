@@ -8,7 +8,7 @@
 #include <prominent/core/array_mesh.h>
 #include <prominent/core/base_normals.h>
 #include <prominent/core/constants.h>
-#include <prominent/internal/parallel.h>
+#include "core/parallel.h"
 
 #include "core/morton_order.h"
 

@@ -9,7 +9,7 @@
 // theta_jp = -theta_pj up to rounding.
 
 #include <prominent/core/array_mesh.h>
-#include <prominent/internal/parallel.h>
+#include "core/parallel.h"
 #include "core/tangent_frame.h"
 
 #include <cmath>

@@ -7,8 +7,8 @@
 
 #include <prominent/Normal_equations_svd_traits.h>
 #include <prominent/core/differential_quantities.h>
-#include <prominent/internal/flat_mesh.h>
-#include <prominent/internal/parallel.h>
+#include "core/neighborhood.h"
+#include "core/parallel.h"
 
 #include "core/jet_fitting.h"
 #include "core/tangent_frame.h"

@@ -3,6 +3,8 @@
 
 #include "core/relief_enhancer.h"
 
+#include <prominent/core/prominent_field.h>
+
 #include <CGAL/assertions.h>
 
 #include <algorithm>

@@ -21,7 +21,7 @@
 // that are that close. Pairs that already intersected before the moves are not new and are ignored.
 
 #include <prominent/core/array_mesh.h>
-#include <prominent/internal/parallel.h>
+#include "core/parallel.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include <prominent/core/relief_directions.h>
-#include <prominent/internal/flat_mesh.h>
-#include <prominent/internal/parallel.h>
+#include "core/neighborhood.h"
+#include "core/parallel.h"
 
 #include "core/height_image_fit.h"
 #include "core/morton_order.h"

@@ -37,11 +37,11 @@
 
 #include "core/move_safety.h"
 
+#include <prominent/core/along_field.h>
 #include <prominent/core/array_mesh.h>
 #include <prominent/core/enhancement.h>
-#include <prominent/internal/along_field_average.h>
-#include <prominent/internal/flat_mesh.h>
-#include <prominent/internal/parallel.h>
+#include "core/neighborhood.h"
+#include "core/parallel.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -194,9 +194,9 @@ class Relief_enhancer {
                                         : tangent_direction(directions[i], normals[i]);
         curvatures[i] = across[i].isZero() ? 0. : prominent_curvature(Index(i), normals[i], across[i]);
       });
-      average_along_directions(flat_, curvatures, across, normals, flow_curvature_smoothing_along * l_,
-                               flow_curvature_smoothing_across * l_, flow_curvature_smoothing_reach, threads_,
-                               smoothed_curvatures);
+      core::average_along_directions(flat_, curvatures, across, normals, flow_curvature_smoothing_along * l_,
+                                     flow_curvature_smoothing_across * l_, flow_curvature_smoothing_reach,
+                                     threads_, smoothed_curvatures);
       parallel_for_each_index(n, threads_, {}, [&](std::size_t i) {
         proposed[i] = flat_.points[i];
         is_clamped[i] = 0;

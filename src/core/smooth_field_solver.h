@@ -13,9 +13,9 @@
 
 #include <prominent/core/array_mesh.h>
 #include <prominent/core/smooth_field.h>
-#include <prominent/internal/parallel.h>
 #include "core/aggregation_multigrid.h"
 #include "core/connection_laplacian.h"
+#include "core/parallel.h"
 
 #include <CGAL/Eigen_solver_traits.h>
 

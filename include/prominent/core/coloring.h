@@ -12,7 +12,7 @@
 // scales as s and lambda x, the colours, do not change.
 
 #include <prominent/core/constants.h>
-#include <prominent/core/differential_quantities.h>
+#include <prominent/core/field_types.h>
 
 #include <Eigen/Core>
 

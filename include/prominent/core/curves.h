@@ -15,7 +15,7 @@
 //    C(v,v,v) = b0 v1^3 + 3 b1 v1^2 v2 + 3 b2 v1 v2^2 + b3 v2^3 in the principal frame, strength C(g_d).
 
 #include <prominent/core/array_mesh.h>
-#include <prominent/core/differential_quantities.h>
+#include <prominent/core/field_types.h>
 
 #include <Eigen/Core>
 

@@ -9,7 +9,7 @@
 // the flow, `filter_kind = fleishman` is the baseline filter, `inflation_factor = 0` the paper's filter).
 
 #include <prominent/core/array_mesh.h>
-#include <prominent/core/prominent_field.h>
+#include <prominent/core/field_types.h>
 #include <prominent/length.h>
 
 #include <Eigen/Core>

@@ -6,7 +6,7 @@
 // every generic function that takes them (the field's stages, the whole chain, and the enhancement, which
 // forwards them to the chain). Each default is the settings struct's own member initialiser.
 
-#include <prominent/core/prominent_field.h>
+#include <prominent/core/field_types.h>
 #include <prominent/internal/mesh_copy.h>
 #include <prominent/internal/named_parameter_tools.h>
 #include <prominent/parameters.h>

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PROMINENT_INTERNAL_PARALLEL_H
-#define PROMINENT_INTERNAL_PARALLEL_H
+#ifndef PROMINENT_SRC_CORE_PARALLEL_H
+#define PROMINENT_SRC_CORE_PARALLEL_H
 
 // Per-element loops run in blocks: each block is spread over TBB's threads (when CGAL is linked with
 // TBB), and the caller's progress callback runs on the calling thread between blocks. Each element's
@@ -100,4 +100,4 @@ void parallel_for_each_index(std::size_t n, int threads, const std::function<voi
 
 }  // namespace prominent::internal
 
-#endif  // PROMINENT_INTERNAL_PARALLEL_H
+#endif  // PROMINENT_SRC_CORE_PARALLEL_H

@@ -1,0 +1,271 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_CORE_FIELD_TYPES_H
+#define PROMINENT_CORE_FIELD_TYPES_H
+
+// The value types of the prominent field chain (METHOD.md §1-5), in one light header shared by the core's
+// function headers (core/differential_quantities.h ... core/prominent_field.h), the unpacking of the generic
+// headers' named parameters (internal/field_parameters.h), the enhancement and the coloring: per stage its
+// settings (the one definition of each parameter's default and meaning), its result, its per-vertex values.
+
+#include <prominent/length.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace prominent {
+
+// ---- differential quantities ----
+
+/// Local differential quantities of one vertex in double precision (the conventions above); the generic
+/// API's `Differential_quantities<Kernel>` holds the same in the kernel's types.
+struct Jet_quantities {
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit, oriented as the area-weighted vertex normal
+  Eigen::Vector3d t1 = Eigen::Vector3d::Zero();      ///< unit principal direction of k1
+  Eigen::Vector3d t2 = Eigen::Vector3d::Zero();      ///< unit principal direction of k2, normal x t1
+  double k1 = 0;                                     ///< principal curvature of largest magnitude
+  double k2 = 0;                                     ///< the other principal curvature
+  /// third-order Monge coefficients in the frame (t1, t2, normal) with the convex-positive sign:
+  /// the height is  -(k1 x^2 + k2 y^2)/2 - (b0 x^3 + 3 b1 x^2 y + 3 b2 x y^2 + b3 y^3)/6 + ...;
+  /// zero when the jet degree is below 3.
+  std::array<double, 4> b{};
+  bool is_fallback = false;  ///< too few neighbours: normal from the 1-ring, zero curvature
+};
+
+/// Which least-squares solver fits the jets.
+enum class Jet_solver {
+  /// `prominent::Normal_equations_svd_traits`: Cholesky of the normal equations where they are well
+  /// conditioned, else column-pivoting QR; ~3x faster than the SVD, the same jets to ~1e-9 (default)
+  normal_equations,
+  cgal_svd  ///< `CGAL::Eigen_svd`, CGAL's own Jacobi SVD
+};
+
+/// Settings of `estimate_differential_quantities`.
+struct Differential_quantities_settings {
+  /// number of rings of the jet-fitting neighbourhood; ignored when `radius` is positive.
+  int rings = 2;
+  /// radius of the jet-fitting neighbourhood (vertices reached by connectivity within it); 0: use `rings`.
+  Length radius{};
+  /// degree of the fitted jet, 2 to 4 (3 is needed for `b`).
+  int degree = 3;
+  /// the least-squares solver of the fits.
+  Jet_solver solver = Jet_solver::normal_equations;
+  /// number of threads; 0 lets TBB choose, 1 runs sequentially. Results do not depend on it.
+  int threads = 0;
+  /// optional, called with the fraction done from the calling thread between blocks of work.
+  std::function<void(double)> progress;
+};
+
+/// What `estimate_differential_quantities` did.
+struct Differential_quantities_result {
+  std::size_t number_of_vertices = 0;
+  std::size_t number_of_widened = 0;          ///< vertices whose neighbourhood had to grow to fit the jet
+  std::size_t number_of_fallbacks = 0;        ///< vertices given the 1-ring normal and zero curvature
+  std::size_t number_of_ill_conditioned = 0;  ///< fits whose condition number exceeded 1e12
+  double median_edge_length = 0;              ///< l, the mesh scale
+  double neighborhood_radius = 0;             ///< resolved radius (mesh units), 0 when rings were used
+  int neighborhood_rings = 0;
+  int jet_degree = 0;
+};
+
+/// returns the normal curvature of the jet `q` in the tangent direction `s` (unit), Euler's formula
+/// k1 <s, t1>^2 + k2 <s, t2>^2 (convex-positive).
+inline double normal_curvature(const Jet_quantities& q, const Eigen::Vector3d& s) {
+  const double c1 = s.dot(q.t1), c2 = s.dot(q.t2);
+  return q.k1 * c1 * c1 + q.k2 * c2 * c2;
+}
+
+// ---- base normals ----
+
+/// Settings of `compute_base_normals`.
+struct Base_normals_settings {
+  /// the Gaussian scale sigma_b (faces are gathered by connectivity within 2 sigma_b). It must exceed the
+  /// width of the relief's features (a few edges on a scanned relief) so that a feature does not tilt its
+  /// own base, and stay below the base's radius of curvature (METHOD.md §2). 8 l: the field benchmark's
+  /// sweep (benchmark/RESULTS-field.md) improves from 6 l to 8 l on every family at noise 0.3 l and
+  /// flattens beyond (10-16 l gain < 0.3 degrees in median).
+  Length base_scale = edge_lengths(8);
+  /// number of threads; 0 lets TBB choose, 1 runs sequentially. Results do not depend on it.
+  int threads = 0;
+  /// optional, called with the fraction done from the calling thread between blocks of work.
+  std::function<void(double)> progress;
+};
+
+/// What `compute_base_normals` did.
+struct Base_normals_result {
+  std::size_t number_of_vertices = 0;
+  /// vertices whose weighted face normals have no area or cancel out: they get their area-weighted vertex
+  /// normal instead (the zero vector for a vertex without faces)
+  std::size_t number_of_degenerate = 0;
+  double median_edge_length = 0;  ///< l, the mesh scale
+  double base_scale = 0;          ///< resolved sigma_b, mesh units
+  /// faces averaged per vertex (~ (2 sigma_b / l)^2 * 7), the cost driver when the faces are summed one
+  /// by one
+  double mean_faces_per_vertex = 0;
+  /// whether the faces were summed by patches (large meshes at a large sigma_b) rather than one by one
+  bool is_summed_by_patches = false;
+  std::size_t number_of_patches = 0;   ///< the patches the faces were summed in (0 when one by one)
+  double mean_patches_per_vertex = 0;  ///< patches summed per vertex, the cost driver of the patch sums
+};
+
+// ---- relief directions ----
+
+/// Settings of `compute_relief_directions`.
+struct Relief_directions_settings {
+  /// the radius R of the local height image and of the step-edge disk (neighbours gathered by
+  /// connectivity within it). 3.5 l holds ~40 neighbours, which averages scanner noise of 0.3 l out of the
+  /// step fit while staying inside a feature's width; chosen by the field benchmark (a 2.5 l disk gave a 2
+  /// degrees larger median error at noise 0.3 l, benchmark/RESULTS.md).
+  Length fit_radius = edge_lengths(3.5);
+  /// number of threads; 0 lets TBB choose, 1 runs sequentially. Results do not depend on it.
+  int threads = 0;
+  /// optional, called with the fraction done from the calling thread between blocks of work.
+  std::function<void(double)> progress;
+};
+
+/// What `compute_relief_directions` did.
+struct Relief_directions_result {
+  std::size_t number_of_vertices = 0;
+  std::size_t number_of_widened = 0;         ///< vertices whose neighbourhood had to grow to hold a cubic fit
+  std::size_t number_of_quadratic_fits = 0;  ///< the cubic was not determined: fitted a quadratic
+  /// no fit (too few neighbours, a degenerate neighbourhood or no normal): the direction is an arbitrary
+  /// unit tangent (zero without a normal), the residual 1, the strength and the curvature 0
+  std::size_t number_of_failures = 0;
+  /// surface normal nearly orthogonal to the base normal, where the lift along the base normal is
+  /// unstable: the step direction was projected orthogonally on the tangent plane instead
+  std::size_t number_of_projected = 0;
+  double median_edge_length = 0;           ///< l, the mesh scale
+  double fit_radius = 0;                   ///< resolved R, mesh units
+  bool has_computed_base_normals = false;  ///< the generic function computed the base normals itself
+  Base_normals_result base_normals;        ///< what the base normals did, when they were computed there
+};
+
+// ---- smooth field ----
+
+/// How the smooth field represents a direction.
+enum class Field_representation {
+  line,   ///< doubled angle: a line field, insensitive to the signs of the constraints (default)
+  vector  ///< the paper's single angle: constraints are first oriented consistently by a traversal
+};
+
+/// Which sparse solver of CGAL's Eigen solver traits solves the field.
+enum class Field_solver {
+  conjugate_gradient,  ///< multigrid-preconditioned CG, warm-started from transported constraints (default)
+  direct               ///< sparse LDLT factorisation
+};
+
+/// default relative residual at which the field's conjugate gradient stops. On the 100k-vertex relief of
+/// the speed benchmark the field then differs from a 1e-10 solve by 4e-5 degrees on average and 0.011
+/// at most (1e-7: 8e-7 and 2e-4), far under its 2-degree error against the truth, in 8 iterations
+/// instead of 11 (benchmark/RESULTS-field.md §8).
+constexpr double default_solver_tolerance = 1e-5;
+
+/// Settings of `compute_smooth_field`.
+struct Smooth_field_settings {
+  /// line field (doubled angle) or the paper's vector field.
+  Field_representation representation = Field_representation::line;
+  /// the sparse solver.
+  Field_solver solver = Field_solver::conjugate_gradient;
+  /// 0: constrained vertices keep their direction exactly (hard, Dirichlet constraints); lambda > 0: soft
+  /// constraints weighted lambda * beta relative to the smoothness term. 0 for `compute_smooth_field`
+  /// called alone; the prominent field chain uses 0.1 (`Field_settings::smooth`).
+  double constraint_weight = 0;
+  /// relative residual at which the iterative solver stops.
+  double tolerance = default_solver_tolerance;
+  /// iteration limit of the iterative solver.
+  int maximal_iterations = 5000;
+
+  /// returns the default settings with `constraint_weight` set to `weight`.
+  static Smooth_field_settings with_constraint_weight(double weight) {
+    Smooth_field_settings settings;
+    settings.constraint_weight = weight;
+    return settings;
+  }
+};
+
+/// What the smooth field solve did.
+struct Smooth_field_result {
+  bool is_solved = false;        ///< the solver converged (or the system was empty)
+  double relative_residual = 0;  ///< |A z - b| / |b| of the linear system
+  std::size_t iterations = 0;    ///< solver iterations (0 for the direct solver)
+  std::size_t number_of_constrained = 0;
+  std::size_t number_of_free = 0;
+  std::size_t number_of_unconstrained_components = 0;  ///< components solved with the pull instead
+  std::size_t number_of_degenerate_corners = 0;        ///< triangle corners whose cotangent was dropped
+  std::size_t number_of_vanishing = 0;  ///< free vertices where |z| ~ 0: the given direction was kept
+};
+
+// ---- prominent field ----
+
+/// Settings of the whole chain (`compute_prominent_field`). The defaults of the feature tests (METHOD.md
+/// §4) were chosen with benchmark/RESULTS.md's field sweep.
+struct Field_settings {
+  /// the jets (its `threads` and `progress` are not used: the chain's are)
+  Differential_quantities_settings jets;
+  /// sigma_b of the base normals, see `Base_normals_settings::base_scale`
+  Length base_scale = Base_normals_settings{}.base_scale;
+  /// R of the height image and step-edge fit, see `Relief_directions_settings::fit_radius`
+  Length fit_radius = Relief_directions_settings{}.fit_radius;
+  /// c_kappa of Eq. 2 and 4: principal curvatures below c_kappa / l count as flat. The paper's 3 (a radius
+  /// of a third of an edge) would hold almost nowhere.
+  double curvature_threshold = 1.0;
+  /// the step-edge test of Eq. 4 passes below this relative residual eps_r in [0, 1] ...
+  double residual_threshold = 0.5;
+  /// ... and above this step strength (the height variation of the fitted step)
+  Length strength_threshold = edge_lengths(1);
+  /// the paper's literal step test instead: absolute residual below theta / l with theta this value; 0: off
+  double literal_edge_threshold = 0;
+  /// the smooth field solve. The chain's constraint weight is 0.1: soft constraints (METHOD.md §5) let the
+  /// smoothness term average the noise of r along features (`compute_smooth_field` alone defaults to 0,
+  /// hard constraints).
+  Smooth_field_settings smooth = Smooth_field_settings::with_constraint_weight(0.1);
+  /// number of threads of every stage; 0 lets TBB choose, 1 runs sequentially. Results do not depend on it.
+  int threads = 0;
+  /// optional, called with the fraction done of the whole chain, from the calling thread.
+  std::function<void(double)> progress;
+};
+
+/// What `compute_prominent_field` did.
+struct Prominent_field_result {
+  bool is_solved = false;  ///< the field solve succeeded
+  Differential_quantities_result differential_quantities;
+  Base_normals_result base_normals;
+  Relief_directions_result relief_directions;
+  Smooth_field_result field;
+  double median_edge_length = 0;   ///< l
+  double curvature_threshold = 0;  ///< resolved c_kappa / l (mesh units^-1)
+  double strength_threshold = 0;   ///< resolved, mesh units
+  double residual_threshold = 0;
+  std::size_t number_of_vertices = 0;
+  /// vertices per branch of Eq. 2: low curvature, low ratio (alpha = 1), high ratio (alpha = 0), blend
+  std::array<std::size_t, 4> alpha_branches{};
+  /// vertices per branch of Eq. 4: none (beta = 0), ridge/valley, step edge, both
+  std::array<std::size_t, 4> beta_branches{};
+};
+
+/// What the chain computed, one entry per vertex (index = vertex index of the array mesh), and what it did.
+struct Field_values {
+  std::vector<Jet_quantities> differential_quantities;  ///< normals, k1, k2, t1, t2, b
+  std::vector<Eigen::Vector3d> base_normals;
+  std::vector<Eigen::Vector3d> relief_directions;     ///< g
+  std::vector<Eigen::Vector3d> prominent_directions;  ///< unit tangent vectors, a line field
+  std::vector<Eigen::Vector3d> feature_directions;    ///< r of Eq. 2 (unit)
+  std::vector<double> relief_residuals;               ///< eps_r in [0, 1]
+  std::vector<double> relief_strengths;               ///< height variation of the fitted step (mesh units)
+  std::vector<double> relief_curvatures;     ///< kappa(g) of the height image fit; relief edges: its zeros
+  std::vector<double> alphas, betas;         ///< Eq. 2 and Eq. 4
+  std::vector<double> prominent_curvatures;  ///< kappa(s) = k1 <s, t1>^2 + k2 <s, t2>^2, convex-positive
+  Prominent_field_result result;
+  /// seconds per stage of the chain, in order: jets, base normals, relief directions, features and field
+  /// solve
+  std::vector<std::pair<std::string, double>> stage_seconds;
+};
+
+}  // namespace prominent
+
+#endif  // PROMINENT_CORE_FIELD_TYPES_H
