@@ -2,27 +2,18 @@
 // Usage: compute_base_normals [mesh.off]   (default: a bumpy plane built in code)
 #include <prominent/compute_base_normals.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include "example_mesh.h"
+
 #include <CGAL/boost/graph/generators.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Vertex = Mesh::Vertex_index;
-
 int main(int argc, char* argv[]) {
   Mesh mesh;
-  if (argc > 1) {
-    if (!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh)) {
-      std::cerr << "Invalid input file." << std::endl;
-      return EXIT_FAILURE;
-    }
-  } else {  // bumps two edges high on a plane: the base normal is (0, 0, 1) everywhere
+  // without a file: bumps two edges high on a plane: the base normal is (0, 0, 1) everywhere
+  const auto make_default = [](Mesh& mesh) {
     CGAL::make_grid(
         60, 60, mesh,
         [](std::size_t i, std::size_t j) {
@@ -30,7 +21,8 @@ int main(int argc, char* argv[]) {
                                  2 * std::sin(0.5 * double(i)) * std::sin(0.4 * double(j)));
         },
         true);
-  }
+  };
+  if (!read_or_make_mesh(argc, argv, mesh, make_default)) return EXIT_FAILURE;
   auto base_normals = mesh.add_property_map<Vertex, Kernel::Vector_3>("v:base_normal").first;
   const prominent::Base_normals_result result = prominent::compute_base_normals(
       mesh, base_normals, prominent::parameters::base_scale(prominent::edge_lengths(6)));

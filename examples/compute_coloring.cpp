@@ -4,28 +4,19 @@
 #include <prominent/compute_coloring.h>
 #include <prominent/compute_prominent_field.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include "example_mesh.h"
+
 #include <CGAL/IO/Color.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Vertex = Mesh::Vertex_index;
-
 int main(int argc, char* argv[]) {
   Mesh mesh;
-  if (argc > 1) {
-    if (!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh)) {
-      std::cerr << "Invalid input file." << std::endl;
-      return EXIT_FAILURE;
-    }
-  } else {  // a ring two edges high, its steps 1.5 edges wide, on a 60 x 60 plane
+  // without a file: a ring two edges high, its steps 1.5 edges wide, on a 60 x 60 plane
+  const auto make_default = [](Mesh& mesh) {
     CGAL::make_grid(
         60, 60, mesh,
         [](std::size_t i, std::size_t j) {
@@ -33,7 +24,8 @@ int main(int argc, char* argv[]) {
           return Kernel::Point_3(double(i), double(j), 2 * 0.5 * (1 - std::tanh(d / 1.5)));
         },
         true);
-  }
+  };
+  if (!read_or_make_mesh(argc, argv, mesh, make_default)) return EXIT_FAILURE;
   auto field = mesh.add_property_map<Vertex, Kernel::Vector_3>("v:prominent").first;
   auto curvature = mesh.add_property_map<Vertex, double>("v:prominent_curvature").first;
   const prominent::Prominent_field_result result = prominent::compute_prominent_field(

@@ -2,27 +2,18 @@
 // Usage: compute_prominent_field [mesh.off]   (default: a stamped step built in code)
 #include <prominent/compute_prominent_field.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include "example_mesh.h"
+
 #include <CGAL/boost/graph/generators.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Vertex = Mesh::Vertex_index;
-
 int main(int argc, char* argv[]) {
   Mesh mesh;
-  if (argc > 1) {
-    if (!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh)) {
-      std::cerr << "Invalid input file." << std::endl;
-      return EXIT_FAILURE;
-    }
-  } else {  // a disc-shaped stamp 3 edges high on a plane
+  // without a file: a disc-shaped stamp 3 edges high on a plane
+  const auto make_default = [](Mesh& mesh) {
     CGAL::make_grid(
         80, 80, mesh,
         [](std::size_t i, std::size_t j) {
@@ -30,7 +21,8 @@ int main(int argc, char* argv[]) {
           return Kernel::Point_3(x, y, 1.5 * (1 - std::tanh((std::hypot(x, y) - 20) / 1.5)));
         },
         true);
-  }
+  };
+  if (!read_or_make_mesh(argc, argv, mesh, make_default)) return EXIT_FAILURE;
 
   auto field = mesh.add_property_map<Vertex, Kernel::Vector_3>("v:prominent").first;
   auto beta = mesh.add_property_map<Vertex, double>("v:beta").first;

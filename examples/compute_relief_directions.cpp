@@ -2,34 +2,26 @@
 // Usage: compute_relief_directions [mesh.off]   (default: a straight step built in code)
 #include <prominent/compute_relief_directions.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include "example_mesh.h"
+
 #include <CGAL/boost/graph/generators.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Vertex = Mesh::Vertex_index;
-
 int main(int argc, char* argv[]) {
   Mesh mesh;
-  if (argc > 1) {
-    if (!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh)) {
-      std::cerr << "Invalid input file." << std::endl;
-      return EXIT_FAILURE;
-    }
-  } else {  // a step 3 edges high across x = 30: g points along +x (uphill) on the step
+  // without a file: a step 3 edges high across x = 30: g points along +x (uphill) on the step
+  const auto make_default = [](Mesh& mesh) {
     CGAL::make_grid(
         60, 60, mesh,
         [](std::size_t i, std::size_t j) {
           return Kernel::Point_3(double(i), double(j), 1.5 * (1 + std::tanh((double(i) - 30) / 1.5)));
         },
         true);
-  }
+  };
+  if (!read_or_make_mesh(argc, argv, mesh, make_default)) return EXIT_FAILURE;
   auto relief = mesh.add_property_map<Vertex, Kernel::Vector_3>("v:relief").first;
   auto residual = mesh.add_property_map<Vertex, double>("v:relief_residual").first;
   const prominent::Relief_directions_result result = prominent::compute_relief_directions(

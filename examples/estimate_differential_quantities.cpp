@@ -2,33 +2,25 @@
 // Usage: estimate_differential_quantities [mesh.off]   (default: a unit sphere built in code)
 #include <prominent/estimate_differential_quantities.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include "example_mesh.h"
+
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <cstdlib>
 #include <iostream>
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Vertex = Mesh::Vertex_index;
-
 int main(int argc, char* argv[]) {
   Mesh mesh;
-  if (argc > 1) {
-    if (!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh)) {
-      std::cerr << "Invalid input file." << std::endl;
-      return EXIT_FAILURE;
-    }
-  } else {  // a unit sphere: a subdivided icosahedron projected onto the sphere
+  // without a file: a unit sphere: a subdivided icosahedron projected onto the sphere
+  const auto make_default = [](Mesh& mesh) {
     CGAL::make_icosahedron(mesh, Kernel::Point_3(0, 0, 0), 1.);
     CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(4));
     for (Vertex v : mesh.vertices())
       mesh.point(v) = CGAL::ORIGIN + (mesh.point(v) - CGAL::ORIGIN) /
                                          std::sqrt((mesh.point(v) - CGAL::ORIGIN).squared_length());
-  }
+  };
+  if (!read_or_make_mesh(argc, argv, mesh, make_default)) return EXIT_FAILURE;
 
   auto dq_map =
       mesh.add_property_map<Vertex, prominent::Differential_quantities<Kernel>>("v:differential_quantities")

@@ -122,7 +122,8 @@ TEST(ExtractCurves, RidgeAndValleyAtTheCrest) {
     const Mesh mesh = make_grid(10, 40, [sign](double x, double) { return sign * 2 * std::exp(-x * x / 8); });
     std::vector<prominent::Differential_quantities<prominent::io::Kernel>> quantities(
         mesh.number_of_vertices());
-    prominent::estimate_differential_quantities(mesh, CGAL::make_property_map(quantities));
+    const prominent::Differential_quantities_result result =
+        prominent::estimate_differential_quantities(mesh, CGAL::make_property_map(quantities));
     Polylines lines;
     const auto type = sign > 0 ? prominent::Curve_type::ridge : prominent::Curve_type::valley;
     const auto quantity_map = CGAL::make_property_map(quantities);

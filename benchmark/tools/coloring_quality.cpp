@@ -16,6 +16,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tool_support.h"
+
 #include "prominent/compute_coloring.h"
 #include "prominent/core/differential_quantities.h"
 #include "prominent/core/prominent_field.h"
@@ -98,15 +100,7 @@ std::vector<double> jet_scalar(const std::vector<prominent::Jet_quantities>& dq,
   return out;
 }
 
-std::string cpu_model() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);) {
-    if (line.rfind("model name", 0) != 0) continue;
-    const std::size_t colon = line.find(':');
-    if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
-  }
-  return "unknown";
-}
+using prominent::tools::cpu_model;
 
 }  // namespace
 
@@ -118,14 +112,7 @@ int main(int argc, char** argv) {
   app.add_option("--vertices", vertex_count, "target vertices per mesh")->capture_default_str();
   app.add_option("--seed", seed, "random seed of the reliefs")->capture_default_str();
   app.add_option("--threads", threads, "threads (0: TBB chooses)")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  if (const auto exit_code = prominent::tools::parse_arguments(app, argc, argv)) return *exit_code;
 
   std::string command;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);

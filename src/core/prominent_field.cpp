@@ -1,6 +1,11 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include <prominent/core/prominent_field.h>
 
+#include <prominent/core/base_normals.h>
+#include <prominent/core/differential_quantities.h>
+#include <prominent/core/relief_directions.h>
+#include <prominent/core/smooth_field.h>
+
 #include "core/feature_direction_rule.h"
 
 #include <chrono>
