@@ -16,11 +16,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../relief_mesh.h"
 #include "prominent/compute_coloring.h"
 #include "prominent/smooth_along_field.h"
 #include "prominent/surface_mesh/compute_field.h"
 #include "prominent/surface_mesh/estimate_curvature.h"
-#include "relief_mesh.h"
 #include "synthetic/synthetic_relief.h"
 
 #include <CGAL/property_map.h>
@@ -184,11 +184,11 @@ int main(int argc, char** argv) {
         const double smoothed_score = spearman(restrict_to(smoothed, relief_vertices), truth);
         // prominent at its own best ring count (the same oracle as the baselines')
         double best_prominent = prominent_score;
-        int best_prominent_rings = settings.rings;
+        int best_prominent_rings = settings.jets.rings;
         for (int rings : baseline_rings) {
-          if (rings == settings.rings) continue;
+          if (rings == settings.jets.rings) continue;
           prominent::surface_mesh::Field_settings other_settings = settings;
-          other_settings.rings = rings;
+          other_settings.jets.rings = rings;
           const auto other = prominent::surface_mesh::compute_field(mesh, other_settings);
           if (!other.result.is_solved) continue;
           const double score = spearman(restrict_to(other.prominent_curvatures, relief_vertices), truth);
@@ -204,11 +204,12 @@ int main(int argc, char** argv) {
           cs.rings = rings;
           cs.threads = threads;
           prominent::Differential_quantities_result r;
-          const auto dq = rings == settings.rings ? values.differential_quantities
-                                                  : prominent::surface_mesh::estimate_curvature(mesh, cs, r);
+          const auto dq = rings == settings.jets.rings
+                              ? values.differential_quantities
+                              : prominent::surface_mesh::estimate_curvature(mesh, cs, r);
           for (std::size_t k = 0; k < kinds.size(); ++k) {
             const double score = spearman(restrict_to(jet_scalar(dq, kinds[k]), relief_vertices), truth);
-            if (rings == settings.rings) same_jets[k] = score;
+            if (rings == settings.jets.rings) same_jets[k] = score;
             if (score > best[k]) best[k] = score, best_rings[k] = rings;
           }
         }
