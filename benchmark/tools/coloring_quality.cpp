@@ -171,11 +171,11 @@ int main(int argc, char** argv) {
         const double smoothed_score = spearman(restrict_to(smoothed, relief_vertices), truth);
         // prominent at its own best ring count (the same oracle as the baselines')
         double best_prominent = prominent_score;
-        int best_prominent_rings = settings.rings;
+        int best_prominent_rings = settings.jets.rings;
         for (int rings : baseline_rings) {
-          if (rings == settings.rings) continue;
+          if (rings == settings.jets.rings) continue;
           prominent::Field_settings other_settings = settings;
-          other_settings.rings = rings;
+          other_settings.jets.rings = rings;
           const auto other =
               prominent::core::compute_prominent_field(prominent::io::to_array_mesh(mesh), other_settings);
           if (!other.result.is_solved) continue;
@@ -192,11 +192,11 @@ int main(int argc, char** argv) {
           cs.rings = rings;
           cs.threads = threads;
           std::vector<prominent::Jet_quantities> dq = values.differential_quantities;
-          if (rings != settings.rings)
+          if (rings != settings.jets.rings)
             prominent::core::estimate_differential_quantities(prominent::io::to_array_mesh(mesh), cs, dq);
           for (std::size_t k = 0; k < kinds.size(); ++k) {
             const double score = spearman(restrict_to(jet_scalar(dq, kinds[k]), relief_vertices), truth);
-            if (rings == settings.rings) same_jets[k] = score;
+            if (rings == settings.jets.rings) same_jets[k] = score;
             if (score > best[k]) best[k] = score, best_rings[k] = rings;
           }
         }

@@ -29,10 +29,7 @@ template <typename TriangleMesh, typename VertexVectorMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Base_normals_result compute_base_normals(const TriangleMesh& tmesh, VertexVectorMap base_normal_map,
                                          const NamedParameters& np = CGAL::parameters::default_values()) {
-  const auto vpm =
-      parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                   get_const_property_map(CGAL::vertex_point, tmesh));
-  const auto copy = internal::copy_mesh(tmesh, vpm);
+  const auto copy = internal::copy_mesh_of(tmesh, np);
   std::vector<Eigen::Vector3d> base_normals;
   const Base_normals_result result =
       core::compute_base_normals(copy.mesh, internal::base_normals_settings_from(np), base_normals);

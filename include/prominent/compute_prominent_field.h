@@ -32,10 +32,7 @@ Prominent_field_result compute_prominent_field(
     const TriangleMesh& tmesh, VertexVectorMap prominent_map,
     const NamedParameters& np = CGAL::parameters::default_values()) {
   using Geom_traits = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  const auto vpm =
-      parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                   get_const_property_map(CGAL::vertex_point, tmesh));
-  const auto copy = internal::copy_mesh(tmesh, vpm);
+  const auto copy = internal::copy_mesh_of(tmesh, np);
   const Field_values values = core::compute_prominent_field(copy.mesh, internal::field_settings_from(np));
   internal::write_vectors(copy, values.prominent_directions, prominent_map);
   if constexpr (internal::has_parameter<NamedParameters, internal_np::differential_quantities_map_t>()) {

@@ -33,10 +33,7 @@ template <typename TriangleMesh, typename VertexVectorMap,
 Relief_directions_result compute_relief_directions(
     const TriangleMesh& tmesh, VertexVectorMap relief_direction_map,
     const NamedParameters& np = CGAL::parameters::default_values()) {
-  const auto vpm =
-      parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                   get_const_property_map(CGAL::vertex_point, tmesh));
-  const auto copy = internal::copy_mesh(tmesh, vpm);
+  const auto copy = internal::copy_mesh_of(tmesh, np);
   constexpr bool has_base_normals =
       internal::has_parameter<NamedParameters, internal_np::base_normal_map_t>();
   std::vector<Eigen::Vector3d> base_normals =

@@ -32,10 +32,7 @@ template <typename TriangleMesh, typename DirectionMap, typename BetaMap, typena
 Smooth_field_result compute_smooth_field(const TriangleMesh& tmesh, DirectionMap direction_map,
                                          BetaMap beta_map, FieldMap field_map,
                                          const NamedParameters& np = CGAL::parameters::default_values()) {
-  const auto vpm =
-      parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                   get_const_property_map(CGAL::vertex_point, tmesh));
-  const auto copy = internal::copy_mesh(tmesh, vpm);
+  const auto copy = internal::copy_mesh_of(tmesh, np);
   std::vector<Eigen::Vector3d> field;
   const Smooth_field_result result = core::compute_smooth_field(
       copy.mesh, internal::read_if_given<CGAL::internal_np::vertex_normal_map_t>(np, copy),

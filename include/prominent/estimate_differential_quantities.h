@@ -33,10 +33,7 @@ Differential_quantities_result estimate_differential_quantities(
     const TriangleMesh& tmesh, VertexDQMap dq_map,
     const NamedParameters& np = CGAL::parameters::default_values()) {
   using Geom_traits = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  const auto vpm =
-      parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                   get_const_property_map(CGAL::vertex_point, tmesh));
-  const auto copy = internal::copy_mesh(tmesh, vpm);
+  const auto copy = internal::copy_mesh_of(tmesh, np);
   std::vector<Jet_quantities> quantities;
   const Differential_quantities_result result = core::estimate_differential_quantities(
       copy.mesh, internal::differential_quantities_settings_from(np), quantities);

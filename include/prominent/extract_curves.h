@@ -35,15 +35,6 @@ Curves_settings curves_settings(const NamedParameters& np) {
   return s;
 }
 
-/// returns the copy of `tmesh` with the positions of `np`'s `vertex_point_map`.
-template <typename TriangleMesh, typename NamedParameters>
-Mesh_copy<TriangleMesh> copy_mesh_of(const TriangleMesh& tmesh, const NamedParameters& np) {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  return copy_mesh(tmesh, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                           get_const_property_map(CGAL::vertex_point, tmesh)));
-}
-
 /// returns the jet `q` in double precision, whether it is a `Jet_quantities` or a
 /// `Differential_quantities<Kernel>`.
 inline const Jet_quantities& as_jet_quantities(const Jet_quantities& q) {

@@ -39,9 +39,7 @@ void smooth_along_field(const TriangleMesh& tmesh, VertexScalarMap scalar_map, V
   s.sigma_along = choose_parameter(get_parameter(np, internal_np::sigma_along), s.sigma_along);
   s.sigma_across = choose_parameter(get_parameter(np, internal_np::sigma_across), s.sigma_across);
   s.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), s.threads);
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tmesh));
-  const internal::Mesh_copy<TriangleMesh> copy = internal::copy_mesh(tmesh, vpm);
+  const internal::Mesh_copy<TriangleMesh> copy = internal::copy_mesh_of(tmesh, np);
   std::vector<Eigen::Vector3d> normals;  // empty: the area-weighted normals
   if constexpr (internal::has_parameter<NamedParameters, CGAL::internal_np::vertex_normal_map_t>())
     normals = internal::read_vectors(copy, get_parameter(np, CGAL::internal_np::vertex_normal_map));

@@ -85,10 +85,9 @@ int run_color(const Color_options& options) {
 
 Command add_color_command(CLI::App& app) {
   auto options = std::make_shared<Color_options>();
-  CLI::App* command = app.add_subcommand(
-      "color", "prominent coloring (or mean / maximal curvature) as vertex colours of a binary PLY");
-  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
-  command->add_option("-o,--output", options->output, "output .ply")->required();
+  CLI::App* command = add_mesh_subcommand(
+      app, "color", "prominent coloring (or mean / maximal curvature) as vertex colours of a binary PLY",
+      options->input, options->output, "output .ply");
   command
       ->add_option("--method", options->method,
                    "prominent: kappa(s) along the prominent field (Eq. 9); mean: (k1 + k2) / 2; max: k1 of "

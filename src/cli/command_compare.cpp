@@ -68,10 +68,9 @@ int run_compare(const Compare_options& options) {
 
 Command add_compare_command(CLI::App& app) {
   auto options = std::make_shared<Compare_options>();
-  CLI::App* command = app.add_subcommand(
-      "compare", "one PNG with the mesh and its mean, maximal and prominent colourings side by side");
-  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
-  command->add_option("-o,--output", options->output, "output .png")->required();
+  CLI::App* command = add_mesh_subcommand(
+      app, "compare", "one PNG with the mesh and its mean, maximal and prominent colourings side by side",
+      options->input, options->output, "output .png");
   add_coloring_options(*command, options->coloring);
   add_view_options(*command, options->view, "800x800");
   command->add_flag("--shaded", options->is_shaded, "multiply the colourings by the lighting");

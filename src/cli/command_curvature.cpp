@@ -112,14 +112,10 @@ int run_curvature(const Curvature_options& options) {
 
 Command add_curvature_command(CLI::App& app) {
   auto options = std::make_shared<Curvature_options>();
-  CLI::App* command = app.add_subcommand(
-      "curvature",
-      "estimate normals, principal curvatures and directions by jet fitting (binary PLY output)");
-  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
-  command
-      ->add_option("-o,--output", options->output,
-                   "output .ply with the quantities as float vertex properties")
-      ->required();
+  CLI::App* command = add_mesh_subcommand(
+      app, "curvature",
+      "estimate normals, principal curvatures and directions by jet fitting (binary PLY output)",
+      options->input, options->output, "output .ply with the quantities as float vertex properties");
   auto* rings = command->add_option("--rings", options->settings.rings, "k-ring neighbourhood")
                     ->check(CLI::Range(1, 64))
                     ->capture_default_str();

@@ -58,11 +58,10 @@ int run_curves(const Curves_options& options) {
 
 Command add_curves_command(CLI::App& app) {
   auto options = std::make_shared<Curves_options>();
-  CLI::App* command = app.add_subcommand(
-      "curves", "feature curves (relief edges, ridges, valleys, demarcating curves) as SVG or PLY polylines");
-  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
-  command->add_option("-o,--output", options->output, "output .svg (projected, hidden parts removed) or .ply")
-      ->required();
+  CLI::App* command = add_mesh_subcommand(
+      app, "curves",
+      "feature curves (relief edges, ridges, valleys, demarcating curves) as SVG or PLY polylines",
+      options->input, options->output, "output .svg (projected, hidden parts removed) or .ply");
   command->add_option("--type", options->type, "relief, ridge, valley or demarcating")
       ->check(CLI::IsMember(curve_type_names()))
       ->capture_default_str();

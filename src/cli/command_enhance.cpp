@@ -203,13 +203,10 @@ int run_enhance(const Enhance_options& options) {
 Command add_enhance_command(CLI::App& app) {
   auto options = std::make_shared<Enhance_options>();
   Enhance_settings& settings = options->settings;
-  CLI::App* command = app.add_subcommand(
-      "enhance", "enhance a relief: prominent bilateral filter, then inverse-curvature flow (mesh output)");
-  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
-  command
-      ->add_option("-o,--output", options->output,
-                   "output mesh (.ply, .off, .obj, .stl), same vertices and faces")
-      ->required();
+  CLI::App* command = add_mesh_subcommand(
+      app, "enhance",
+      "enhance a relief: prominent bilateral filter, then inverse-curvature flow (mesh output)",
+      options->input, options->output, "output mesh (.ply, .off, .obj, .stl), same vertices and faces");
   command
       ->add_option("--sigma-c", options->filter_scale,
                    "spatial scale sigma_c of the bilateral filter: a length or a multiple of l")

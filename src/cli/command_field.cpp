@@ -58,13 +58,9 @@ int run_field(const Field_options& options) {
 
 Command add_field_command(CLI::App& app) {
   auto options = std::make_shared<Field_options>();
-  CLI::App* command = app.add_subcommand(
-      "field", "compute the prominent field and the quantities it is built from (binary PLY output)");
-  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
-  command
-      ->add_option("-o,--output", options->output,
-                   "output .ply with the quantities as float vertex properties")
-      ->required();
+  CLI::App* command = add_mesh_subcommand(
+      app, "field", "compute the prominent field and the quantities it is built from (binary PLY output)",
+      options->input, options->output, "output .ply with the quantities as float vertex properties");
   add_field_chain_options(*command, options->chain);
   add_common_options(*command, options->common);
   return Command{command, [options] { return run_field(*options); }};

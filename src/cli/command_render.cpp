@@ -124,9 +124,9 @@ int run_render(const Render_options& options) {
 
 Command add_render_command(CLI::App& app) {
   auto options = std::make_shared<Render_options>();
-  CLI::App* command = app.add_subcommand("render", "render a mesh to a PNG image, without a GPU or display");
-  command->add_option("mesh", options->input, "input mesh (.ply, .off, .obj, .stl)")->required();
-  command->add_option("-o,--output", options->output, "output .png")->required();
+  CLI::App* command =
+      add_mesh_subcommand(app, "render", "render a mesh to a PNG image, without a GPU or display",
+                          options->input, options->output, "output .png");
   command
       ->add_option(
           "--color-by", options->color_by,

@@ -19,6 +19,14 @@
 
 namespace prominent::cli {
 
+CLI::App* add_mesh_subcommand(CLI::App& app, const std::string& name, const std::string& description,
+                              std::string& input, std::string& output, const std::string& output_help) {
+  CLI::App* command = app.add_subcommand(name, description);
+  command->add_option("mesh", input, "input mesh (.ply, .off, .obj, .stl)")->required();
+  command->add_option("-o,--output", output, output_help)->required();
+  return command;
+}
+
 void add_common_options(CLI::App& command, Common_options& options) {
   command.add_option("--threads", options.threads, "number of threads (0: all available)")
       ->check(CLI::Range(0, 4096))

@@ -53,6 +53,11 @@ Command add_curves_command(CLI::App& app);
 /// registers `prominent enhance`.
 Command add_enhance_command(CLI::App& app);
 
+/// adds the subcommand `name` reading the mesh file given as its argument into `input` and writing the
+/// file given by its required `-o,--output` option (described by `output_help`) into `output`.
+CLI::App* add_mesh_subcommand(CLI::App& app, const std::string& name, const std::string& description,
+                              std::string& input, std::string& output, const std::string& output_help);
+
 /// Options every mesh-processing subcommand takes.
 struct Common_options {
   int threads = 0;  ///< 0: TBB's choice

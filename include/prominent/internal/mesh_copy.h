@@ -8,6 +8,7 @@
 
 #include <prominent/core/array_mesh.h>
 
+#include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/number_utils.h>
@@ -64,6 +65,14 @@ Mesh_copy<TriangleMesh> copy_mesh(const TriangleMesh& tmesh, VertexPointMap vpm)
   }
   finish_array_mesh(mesh);
   return copy;
+}
+
+/// returns the copy of `tmesh` with the positions of the `vertex_point_map` of `np` (default: the mesh's).
+template <typename TriangleMesh, typename NamedParameters>
+Mesh_copy<TriangleMesh> copy_mesh_of(const TriangleMesh& tmesh, const NamedParameters& np) {
+  return copy_mesh(tmesh, CGAL::parameters::choose_parameter(
+                              CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_const_property_map(CGAL::vertex_point, tmesh)));
 }
 
 /// returns the values of the readable vertex map `map`, in array order, converted to `Value`.
