@@ -3,6 +3,7 @@
 // 2-ring): prominent's estimator with its default normal-equation traits and with CGAL's default
 // Eigen_svd traits, 1 and 2 threads, and the plain CGAL baseline — CGAL::Monge_via_jet_fitting's own
 // operator() with Eigen_svd in a sequential loop over the same neighbourhoods.
+#include <prominent/Normal_equations_svd_traits.h>
 #include <prominent/estimate_differential_quantities.h>
 
 #include "relief_mesh.h"
