@@ -14,12 +14,12 @@
 
 #include "prominent/compute_base_normals.h"
 #include "prominent/compute_prominent_field.h"
-#include "tool_support.h"
 #include "prominent/compute_relief_directions.h"
 #include "prominent/io/mesh_io.h"
 #include "prominent/parameters.h"
 #include "relief_mesh.h"
 #include "synthetic/synthetic_relief.h"
+#include "tool_support.h"
 
 #include <algorithm>
 #include <array>

@@ -84,11 +84,11 @@ inline double total_energy(const Height_image& image, double R) {
   const Height_image& I = image;
   const double R2 = R * R, R4 = R2 * R2, R6 = R4 * R2, R8 = R4 * R4;
   return pi * (R4 * (I.g1 * I.g1 + I.g2 * I.g2) / 4 + R6 * (I.g1 * (I.a + I.c) + I.g2 * (I.b + I.d)) / 24 +
-                 R8 *
-                     (5 * I.a * I.a + 9 * I.b * I.b + 9 * I.c * I.c + 5 * I.d * I.d + 6 * I.a * I.c +
-                      6 * I.b * I.d) /
-                     2304 +
-                 R6 * (I.A * I.A / 32 + I.B * I.B / 24 + I.C * I.C / 32 + I.A * I.C / 48));
+               R8 *
+                   (5 * I.a * I.a + 9 * I.b * I.b + 9 * I.c * I.c + 5 * I.d * I.d + 6 * I.a * I.c +
+                    6 * I.b * I.d) /
+                   2304 +
+               R6 * (I.A * I.A / 32 + I.B * I.B / 24 + I.C * I.C / 32 + I.A * I.C / 48));
 }
 
 /// returns int_disk (I - mean I)^2 over the disk of radius `R`: E_tot less what a constant explains.
