@@ -263,6 +263,126 @@ TEST(SyntheticRelief, CurvatureOfAStraightStepMatchesTheProfile) {
   EXPECT_GT(checked, 500u);
 }
 
+TEST(SyntheticRelief, IncisedRoundedAndRampProfilesHaveTheirCurvature) {
+  // The same straight stroke with the rounded profile, incised: h(t) = H (1 - sin(pi t / 2)) / 2 for |t| < 1
+  // with H < 0, flat beyond; and with the ramp: straight over |t| < 0.9, flat beyond |t| > 1.1.
+  for (const Step_profile profile : {Step_profile::rounded, Step_profile::ramp}) {
+    SCOPED_TRACE(step_profile_name(profile));
+    Relief_parameters p;
+    p.base = {Base_kind::plane, 0.0};
+    p.motif.add_stroke(Vector2d(-0.6, 0.0), Vector2d(0.6, 0.0), 0.2);
+    p.target_vertices = 10000;
+    p.height_in_edges = 4.0;
+    p.half_width_in_edges = 3.0;
+    p.profile = profile;
+    p.is_incised = true;
+    const Relief relief = generate_relief(p);
+    const double H = relief.height, w = relief.half_width;
+    EXPECT_LT(H, 0.0);
+    std::size_t checked = 0, steep = 0;
+    for (std::size_t v = 0; v < relief.number_of_vertices(); ++v) {
+      const Vector2d& uv = relief.domain_points[v];
+      const double t = relief.signed_distances[v] / w;
+      if (std::abs(uv.x()) > 0.5 || std::abs(t) > 2.0 || std::abs(std::abs(t) - 1.0) < 0.15) continue;
+      double expected = 0.0, height = t < 0.0 ? H : 0.0;
+      if (std::abs(t) < 1.0 && profile == Step_profile::rounded) {
+        const double slope = -0.25 * pi * H / w * std::cos(0.5 * pi * t);
+        const double second = 0.125 * pi * pi * H / (w * w) * std::sin(0.5 * pi * t);
+        expected = -second / std::pow(1.0 + slope * slope, 1.5);
+        height = 0.5 * H * (1.0 - std::sin(0.5 * pi * t));
+      } else if (std::abs(t) < 1.0) {
+        height = 0.5 * H * (1.0 - t);
+      }
+      EXPECT_NEAR(relief.clean_positions[v].z(), height, 1e-9 * std::abs(H));
+      EXPECT_NEAR(relief.curvatures[v], expected, 1e-5 * std::abs(H) / (w * w)) << "t " << t;
+      steep += std::abs(t) < 1.0;
+      ++checked;
+    }
+    EXPECT_GT(checked, 500u);
+    EXPECT_GT(steep, 100u);
+  }
+  // The ramp's rounded creases: the curvature peaks there, finite, with the sign of a groove's lip (concave
+  // at the top edge of an incision seen from outside is convex: the lip, t = 1, bulges out).
+  EXPECT_NEAR(step_profile_value(Step_profile::ramp, 0.0), 0.5, 1e-15);
+  EXPECT_NEAR(step_profile_value(Step_profile::ramp, 1.2), 0.0, 1e-15);
+  EXPECT_NEAR(step_profile_value(Step_profile::ramp, -1.2), 1.0, 1e-15);
+  double slope = 0.0;
+  step_profile_value(Step_profile::ramp, 1.0, &slope);
+  EXPECT_NEAR(slope, -0.25, 1e-12);  // half-way through the blend, half the straight part's -1/2
+}
+
+TEST(SyntheticRelief, ScanLineNoiseIsCorrelatedAlongTheRowsOnly) {
+  Relief_parameters p = relief_preset("plane_rosette_letters");
+  p.target_vertices = test_vertices;
+  p.noise = 0.3;
+  p.scan_line_correlation_in_edges = 10.0;
+  const Relief relief = generate_relief(p);
+  const std::size_t columns = relief.grid_columns, rows = relief.grid_rows;
+  std::vector<double> offset(relief.number_of_vertices());
+  double sum2 = 0.0;
+  for (std::size_t v = 0; v < offset.size(); ++v) {
+    offset[v] =
+        (relief.input_positions[v] - relief.smooth_input_positions[v]).dot(relief.smooth_input_normals[v]) /
+        relief.mean_edge_length;
+    sum2 += offset[v] * offset[v];
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / offset.size()), 0.3, 0.03 * 0.3 * 3.0);  // fewer independent samples
+  double along = 0.0, across = 0.0;
+  for (std::size_t j = 0; j + 1 < rows; ++j)
+    for (std::size_t i = 0; i + 1 < columns; ++i) {
+      along += offset[j * columns + i] * offset[j * columns + i + 1];
+      across += offset[j * columns + i] * offset[(j + 1) * columns + i];
+    }
+  const double pairs = double((rows - 1) * (columns - 1));
+  EXPECT_NEAR(along / pairs / (sum2 / offset.size()), std::exp(-0.1), 0.05);
+  EXPECT_NEAR(across / pairs / (sum2 / offset.size()), 0.0, 0.05);
+}
+
+TEST(SyntheticRelief, OutliersAreSparseAndOfTheirSize) {
+  Relief_parameters p = relief_preset("plane_rosette_letters");
+  p.target_vertices = test_vertices;
+  p.outlier_fraction = 0.01;
+  p.outlier_size_in_edges = 4.0;
+  const Relief relief = generate_relief(p);
+  std::size_t outliers = 0;
+  for (std::size_t v = 0; v < relief.number_of_vertices(); ++v) {
+    const double offset =
+        (relief.input_positions[v] - relief.clean_positions[v]).norm() / relief.mean_edge_length;
+    if (relief.is_outlier[v]) {
+      ++outliers;
+      EXPECT_GE(offset, 2.0 - 1e-9);
+      EXPECT_LE(offset, 4.0 + 1e-9);
+    } else {
+      EXPECT_EQ(offset, 0.0);
+    }
+  }
+  EXPECT_NEAR(double(outliers) / relief.number_of_vertices(), 0.01, 0.002);
+}
+
+TEST(SyntheticRelief, ValidationFamiliesDrawTheirMotifFromTheSeed) {
+  const std::vector<std::string> names = validation_family_names();
+  EXPECT_EQ(names.size(), 8u);
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    const Relief_parameters first = validation_family(name, 10000, 0.3, 1);
+    const Relief_parameters again = validation_family(name, 10000, 0.3, 1);
+    const Relief_parameters other = validation_family(name, 10000, 0.3, 2);
+    ASSERT_EQ(first.motif.pieces().size(), again.motif.pieces().size());
+    const auto key = [](const Relief_parameters& p) {
+      const Motif::Piece& piece = p.motif.pieces()[0];
+      return Vector3d(piece.a.x() + piece.centre.x(), piece.a.y() + piece.centre.y(), piece.half_thickness);
+    };
+    EXPECT_EQ(key(first), key(again));
+    EXPECT_NE(key(first), key(other));
+    const Relief relief = generate_relief(first);
+    std::size_t features = 0;
+    for (std::uint8_t f : relief.is_feature) features += f;
+    EXPECT_GT(features, relief.number_of_vertices() / 20);
+    EXPECT_EQ(first.name, name);
+  }
+  EXPECT_THROW(validation_family("no_such_family", 10000, 0.0, 1), std::invalid_argument);
+}
+
 TEST(SyntheticRelief, CurvedBasesHaveTheirCurvatureAwayFromTheMotif) {
   constexpr double base_tolerance = 1e-6;
   constexpr double far = 12.0;  // half-widths: the relief's own curvature there is ~1e-9 of H / w^2

@@ -14,6 +14,7 @@
 #include "../relief_mesh.h"
 #include "tool_support.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdint>
@@ -74,9 +75,12 @@ int main(int argc, char** argv) {
   std::string names;
   for (const std::string& name : synthetic::relief_preset_names())
     names += (names.empty() ? "" : ", ") + name;
+  names += "; validation families (motif drawn from the seed): ";
+  const std::vector<std::string> families = synthetic::validation_family_names();
+  for (std::size_t i = 0; i < families.size(); ++i) names += (i ? ", " : "") + families[i];
   CLI::App app{
       "Writes a synthetic relief with ground truth (noisy input mesh; PLY adds gt_* vertex properties)."};
-  app.add_option("--preset", preset, "relief preset: " + names)->required();
+  app.add_option("--preset", preset, "relief preset or validation family: " + names)->required();
   app.add_option("--vertices", vertices, "target number of vertices (>= 100)")->capture_default_str();
   app.add_option("--noise", noise, "normal noise sigma in mean edge lengths (e.g. 0, 0.15, 0.3, 0.5)")
       ->capture_default_str()
@@ -89,7 +93,13 @@ int main(int argc, char** argv) {
 
   synthetic::Relief relief;
   try {
-    relief = synthetic::generate_preset_relief(preset, vertices, noise, is_eroded, seed);
+    if (std::find(families.begin(), families.end(), preset) != families.end()) {
+      synthetic::Relief_parameters parameters = synthetic::validation_family(preset, vertices, noise, seed);
+      parameters.is_eroded = is_eroded;
+      relief = synthetic::generate_relief(parameters);
+    } else {
+      relief = synthetic::generate_preset_relief(preset, vertices, noise, is_eroded, seed);
+    }
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "make_relief: %s\n", e.what());
     return 2;

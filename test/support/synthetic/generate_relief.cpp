@@ -33,6 +33,7 @@ constexpr double singular_distance_cap = 8.0;
 // Streams derived from the seed.
 constexpr std::uint64_t triangulation_stream = 0;
 constexpr std::uint64_t noise_stream = 1;
+constexpr std::uint64_t outlier_stream = 2;
 
 void validate(const Relief_parameters& p) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("synthetic relief: " + what); };
@@ -45,6 +46,9 @@ void validate(const Relief_parameters& p) {
   if (!(p.height_in_edges >= 0.0) || !(p.half_width_in_edges > 0.0))
     fail("height >= 0 and half-width > 0 needed");
   if (!(p.noise >= 0.0) || !(p.tangential_noise_ratio >= 0.0)) fail("noise levels must be non-negative");
+  if (!(p.scan_line_correlation_in_edges >= 0.0)) fail("the scan-line correlation must be non-negative");
+  if (!(p.outlier_fraction >= 0.0 && p.outlier_fraction <= 1.0) || !(p.outlier_size_in_edges >= 0.0))
+    fail("the outlier fraction must be in [0, 1] and their size non-negative");
   if (p.is_eroded && !(p.eroded_width_factor > 1.0)) fail("the eroded width factor must exceed 1");
   if (p.is_eroded && !(p.eroded_height_factor > 0.0 && p.eroded_height_factor <= 1.0))
     fail("the eroded height factor must be in (0, 1]");
@@ -76,11 +80,12 @@ double smaller_area(const std::vector<Eigen::Vector2d>& points, const Quad_split
 }  // namespace
 
 Relief_surface Relief::clean_surface() const {
-  return Relief_surface(parameters.base, parameters.motif, height, half_width);
+  return Relief_surface(parameters.base, parameters.motif, height, half_width, parameters.profile);
 }
 
 Relief_surface Relief::input_surface() const {
-  return Relief_surface(parameters.base, parameters.motif, input_height, input_half_width);
+  return Relief_surface(parameters.base, parameters.motif, input_height, input_half_width,
+                        parameters.profile);
 }
 
 Relief generate_relief(const Relief_parameters& parameters) {
@@ -100,7 +105,7 @@ Relief generate_relief(const Relief_parameters& parameters) {
   relief.grid_columns = columns;
   relief.grid_rows = rows;
   relief.grid_spacing = std::sqrt(spacing_u * spacing_v);
-  relief.height = p.height_in_edges * relief.grid_spacing;
+  relief.height = (p.is_incised ? -1.0 : 1.0) * p.height_in_edges * relief.grid_spacing;
   relief.half_width = p.half_width_in_edges * relief.grid_spacing;
   relief.input_height = p.is_eroded ? p.eroded_height_factor * relief.height : relief.height;
   relief.input_half_width = p.is_eroded ? p.eroded_width_factor * relief.half_width : relief.half_width;
@@ -221,20 +226,49 @@ Relief generate_relief(const Relief_parameters& parameters) {
     relief.median_edge_length =
         0.5 * (relief.median_edge_length + *std::max_element(lengths.begin(), lengths.begin() + middle));
 
-  // Noise: Gaussian along the input normal, plus a smaller Gaussian in the tangent plane.
+  // Noise: Gaussian along the input normal, plus a smaller Gaussian in the tangent plane. With a scan-line
+  // correlation the normal deviates of each grid row are filtered into an AR(1) series of unit variance.
   relief.noise_sigma = p.noise * relief.mean_edge_length;
   relief.input_positions = relief.smooth_input_positions;
   if (relief.noise_sigma > 0.0) {
     Random_stream noise_random(derive_seed(p.seed, noise_stream));
+    std::vector<Eigen::Vector3d> deviates(n);
+    for (std::size_t v = 0; v < n; ++v) {
+      const double along_normal = noise_random.normal(), along_tangent = noise_random.normal(),
+                   along_bitangent = noise_random.normal();
+      deviates[v] = Eigen::Vector3d(along_normal, along_tangent, along_bitangent);
+    }
+    if (p.scan_line_correlation_in_edges > 0.0) {
+      const double rho = std::exp(-1.0 / p.scan_line_correlation_in_edges);
+      const double innovation = std::sqrt(1.0 - rho * rho);
+      for (std::size_t j = 0; j < rows; ++j)
+        for (std::size_t i = 1; i < columns; ++i) {
+          const std::size_t v = j * columns + i;
+          deviates[v].x() = rho * deviates[v - 1].x() + innovation * deviates[v].x();
+        }
+    }
     const double tangential_sigma = p.tangential_noise_ratio * relief.noise_sigma;
     for (std::size_t v = 0; v < n; ++v) {
       const Eigen::Vector3d& normal = relief.smooth_input_normals[v];
       const Eigen::Vector3d& tangent = input_tangents[v];
       const Eigen::Vector3d bitangent = normal.cross(tangent);
-      const double along_normal = noise_random.normal(), along_tangent = noise_random.normal(),
-                   along_bitangent = noise_random.normal();
-      relief.input_positions[v] += relief.noise_sigma * along_normal * normal +
-                                   tangential_sigma * (along_tangent * tangent + along_bitangent * bitangent);
+      relief.input_positions[v] +=
+          relief.noise_sigma * deviates[v].x() * normal +
+          tangential_sigma * (deviates[v].y() * tangent + deviates[v].z() * bitangent);
+    }
+  }
+  // Sparse outliers along the normal, from their own stream (the Gaussian noise does not depend on them).
+  relief.is_outlier.assign(n, 0);
+  if (p.outlier_fraction > 0.0) {
+    Random_stream outlier_random(derive_seed(p.seed, outlier_stream));
+    const double size = p.outlier_size_in_edges * relief.mean_edge_length;
+    for (std::size_t v = 0; v < n; ++v) {
+      const bool is_outlier = outlier_random.uniform() < p.outlier_fraction;
+      const double magnitude = outlier_random.uniform(0.5, 1.0) * size;
+      const bool is_up = outlier_random.coin();
+      if (!is_outlier) continue;
+      relief.is_outlier[v] = 1;
+      relief.input_positions[v] += (is_up ? magnitude : -magnitude) * relief.smooth_input_normals[v];
     }
   }
   return relief;

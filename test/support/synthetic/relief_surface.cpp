@@ -20,27 +20,69 @@ constexpr double curvature_step = 0.02;
 // Below this norm the gradient of d is the zero vector of a skeleton point.
 constexpr double minimal_gradient_norm = 0.5;
 
-// The smooth step s(t) = (1 - tanh t) / 2 and its derivative.
-double step(double t) {
-  return 0.5 * (1.0 - std::tanh(t));
-}
-double step_derivative(double t) {
-  const double th = std::tanh(t);
-  return -0.5 * (1.0 - th * th);
+// The ramp's creases are rounded over |t -+ 1| < ramp_rounding (a parabolic blend, tangent-continuous).
+constexpr double ramp_rounding = 0.1;
+
+// g(t) = clamp(t, -1, 1) with the corners rounded, and g'(t), for t >= 0 (g is odd).
+std::pair<double, double> rounded_clamp(double t) {
+  if (t <= 1.0 - ramp_rounding) return {t, 1.0};
+  if (t >= 1.0 + ramp_rounding) return {1.0, 0.0};
+  const double excess = t - (1.0 - ramp_rounding);
+  return {t - excess * excess / (4.0 * ramp_rounding), 1.0 - excess / (2.0 * ramp_rounding)};
 }
 
 }  // namespace
 
-Relief_surface::Relief_surface(const Base_surface& base, const Motif& motif, double height, double half_width)
-    : base_(base), motif_(motif), height_(height), half_width_(half_width) {
-  if (!(half_width > 0.0) || !(height >= 0.0))
-    throw std::invalid_argument(
-        "relief surface: the half-width must be positive and the height non-negative");
+std::string step_profile_name(Step_profile profile) {
+  switch (profile) {
+    case Step_profile::tanh:
+      return "tanh";
+    case Step_profile::ramp:
+      return "ramp";
+    case Step_profile::rounded:
+      return "rounded";
+  }
+  return "unknown";
+}
+
+double step_profile_value(Step_profile profile, double t, double* derivative) {
+  double value = 0.0, slope = 0.0;
+  switch (profile) {
+    case Step_profile::tanh: {
+      const double th = std::tanh(t);
+      value = 0.5 * (1.0 - th);
+      slope = -0.5 * (1.0 - th * th);
+      break;
+    }
+    case Step_profile::ramp: {
+      const auto [g, g_slope] = rounded_clamp(std::abs(t));
+      value = 0.5 * (1.0 - std::copysign(g, t));
+      slope = -0.5 * g_slope;
+      break;
+    }
+    case Step_profile::rounded:
+      if (std::abs(t) < 1.0) {
+        value = 0.5 * (1.0 - std::sin(0.5 * pi * t));
+        slope = -0.25 * pi * std::cos(0.5 * pi * t);
+      } else {
+        value = t < 0.0 ? 1.0 : 0.0;
+      }
+      break;
+  }
+  if (derivative) *derivative = slope;
+  return value;
+}
+
+Relief_surface::Relief_surface(const Base_surface& base, const Motif& motif, double height, double half_width,
+                               Step_profile profile)
+    : base_(base), motif_(motif), height_(height), half_width_(half_width), profile_(profile) {
+  if (!(half_width > 0.0) || !std::isfinite(height))
+    throw std::invalid_argument("relief surface: the half-width must be positive and the height finite");
   if (motif.pieces().empty()) throw std::invalid_argument("relief surface: the motif is empty");
 }
 
 double Relief_surface::height(const Eigen::Vector2d& uv) const {
-  return height_ * step(motif_.signed_distance(uv).value / half_width_);
+  return height_ * step_profile_value(profile_, motif_.signed_distance(uv).value / half_width_);
 }
 
 Eigen::Vector3d Relief_surface::position(const Eigen::Vector2d& uv) const {
@@ -50,14 +92,16 @@ Eigen::Vector3d Relief_surface::position(const Eigen::Vector2d& uv) const {
 
 Eigen::Vector3d Relief_surface::position_on_piece(int piece, const Eigen::Vector2d& uv) const {
   const Base_frame f = base_.frame(uv);
-  return f.position + height_ * step(motif_.piece_signed_distance(piece, uv) / half_width_) * f.normal;
+  return f.position +
+         height_ * step_profile_value(profile_, motif_.piece_signed_distance(piece, uv) / half_width_) *
+             f.normal;
 }
 
 Eigen::Matrix<double, 3, 2> Relief_surface::jacobian(const Base_frame& f, const Motif_distance& d) const {
   // dP = dX + dh N + h dN, with dh = H s'(d/w) / w grad d.
-  const double h = height_ * step(d.value / half_width_);
-  const Eigen::Vector2d height_gradient =
-      height_ * step_derivative(d.value / half_width_) / half_width_ * d.gradient;
+  double slope = 0.0;
+  const double h = height_ * step_profile_value(profile_, d.value / half_width_, &slope);
+  const Eigen::Vector2d height_gradient = height_ * slope / half_width_ * d.gradient;
   Eigen::Matrix<double, 3, 2> result;
   result.col(0) = f.position_u + height_gradient.x() * f.normal + h * f.normal_u;
   result.col(1) = f.position_v + height_gradient.y() * f.normal + h * f.normal_v;
@@ -68,7 +112,7 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> Relief_surface::position_and_normal(
     const Eigen::Vector2d& uv, const Motif_distance& d) const {
   const Base_frame f = base_.frame(uv);
   const Eigen::Matrix<double, 3, 2> dp = jacobian(f, d);
-  return {f.position + height_ * step(d.value / half_width_) * f.normal,
+  return {f.position + height_ * step_profile_value(profile_, d.value / half_width_) * f.normal,
           dp.col(0).cross(dp.col(1)).normalized()};
 }
 
@@ -76,7 +120,7 @@ Surface_sample Relief_surface::sample(const Eigen::Vector2d& uv, const Motif_dis
   const Base_frame f = base_.frame(uv);
   Surface_sample result;
   result.signed_distance = d.value;
-  result.height = height_ * step(d.value / half_width_);
+  result.height = height_ * step_profile_value(profile_, d.value / half_width_);
   result.position = f.position + result.height * f.normal;
   const Eigen::Matrix<double, 3, 2> jacobian = this->jacobian(f, d);
   result.normal = jacobian.col(0).cross(jacobian.col(1)).normalized();

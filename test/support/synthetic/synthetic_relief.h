@@ -7,9 +7,10 @@
 //
 // A relief is a smooth base surface X(u, v) (plane, cylinder, sphere patch) parameterised by a 2-D domain in
 // length units, plus a height along the base's outward normal N:
-//     P(u, v) = X(u, v) + H s(d(u, v) / w) N(u, v),   s(t) = (1 - tanh t) / 2,
-// where d is the signed distance in the domain to a motif (negative inside: the motif is raised), H the
-// relief height and w the step's half-width. Conventions (doc/method.md §1):
+//     P(u, v) = X(u, v) + H s(d(u, v) / w) N(u, v),
+// where d is the signed distance in the domain to a motif (negative inside), H the relief height (positive:
+// the motif is raised; negative: incised), w the step's half-width and s a step profile falling from 1 inside
+// to 0 outside (`Step_profile`). Conventions (doc/method.md §1):
 //  - normals are outward: +z for the plane, away from the axis for the cylinder, from the centre for the
 //  sphere;
 //  - curvature is positive on convex bulges for outward normals (a sphere of radius R has +1/R);
@@ -82,6 +83,19 @@ struct Base_surface {
 
 /// returns "plane", "cylinder" or "sphere".
 std::string base_kind_name(Base_kind kind);
+
+/// The cross-section of the step, s(t) with t = d / w, falling from 1 (inside) to 0 (outside):
+///  - `tanh`: (1 - tanh t) / 2, smooth, most of the fall within |t| < 2;
+///  - `ramp`: a linear fall over |t| < 1 with creases at t = -1 and 1 (worked stone, CAD-like edges); the
+///    creases are rounded over |t -+ 1| < 0.1 only so that the truth's curvature stays finite there;
+///  - `rounded`: (1 - sin(pi t / 2)) / 2 over |t| < 1, flat outside: rounded shoulders, tangent-continuous.
+enum class Step_profile { tanh, ramp, rounded };
+
+/// returns "tanh", "ramp" or "rounded".
+std::string step_profile_name(Step_profile profile);
+
+/// returns s(t) and, in `derivative` if given, s'(t) of `profile`.
+double step_profile_value(Step_profile profile, double t, double* derivative = nullptr);
 
 /// The signed distance of a motif at one domain point.
 struct Motif_distance {
@@ -193,10 +207,12 @@ struct Surface_sample {
   bool has_direction = true;  ///< false on a skeleton, where d has no gradient (direction then along dP/du)
 };
 
-/// A relief surface: a base, a motif and a step of height `height` and half-width `half_width`.
+/// A relief surface: a base, a motif and a step of height `height` (negative: incised), half-width
+/// `half_width` and cross-section `profile`.
 class Relief_surface {
  public:
-  Relief_surface(const Base_surface& base, const Motif& motif, double height, double half_width);
+  Relief_surface(const Base_surface& base, const Motif& motif, double height, double half_width,
+                 Step_profile profile = Step_profile::tanh);
   /// returns H s(d(uv) / w).
   double height(const Eigen::Vector2d& uv) const;
   /// returns P(uv).
@@ -212,6 +228,7 @@ class Relief_surface {
   const Motif& motif() const { return motif_; }
   double step_height() const { return height_; }
   double half_width() const { return half_width_; }
+  Step_profile profile() const { return profile_; }
 
  private:
   Eigen::Vector3d position_on_piece(int piece, const Eigen::Vector2d& uv) const;
@@ -220,6 +237,7 @@ class Relief_surface {
   Base_surface base_;
   Motif motif_;
   double height_, half_width_;
+  Step_profile profile_;
 };
 
 /// Everything that defines a relief. Lengths marked "in edges" are multiples of the nominal edge length `h`
@@ -231,10 +249,18 @@ struct Relief_parameters {
   Motif motif;
   Eigen::Vector2d domain_min = Eigen::Vector2d(-1.0, -1.0), domain_max = Eigen::Vector2d(1.0, 1.0);
   std::size_t target_vertices = 100000;
-  double height_in_edges = 3.0;           ///< H / h
-  double half_width_in_edges = 1.5;       ///< w / h
-  double noise = 0.0;                     ///< sigma of the normal noise / mean edge length
-  double tangential_noise_ratio = 0.3;    ///< sigma of each tangential component / sigma of the normal one
+  double height_in_edges = 3.0;      ///< H / h
+  double half_width_in_edges = 1.5;  ///< w / h
+  Step_profile profile = Step_profile::tanh;
+  bool is_incised = false;              ///< the motif is cut into the base (height -H) instead of raised
+  double noise = 0.0;                   ///< sigma of the normal noise / mean edge length
+  double tangential_noise_ratio = 0.3;  ///< sigma of each tangential component / sigma of the normal one
+  /// 0: white noise; > 0: the normal noise of each grid row (a scan line, along u) is an AR(1) series with
+  /// this correlation length in edges (same sigma), rows independent: stripes, as scanners leave them
+  double scan_line_correlation_in_edges = 0.0;
+  double outlier_fraction = 0.0;          ///< fraction of vertices moved along the normal by an outlier
+  double outlier_size_in_edges = 3.0;     ///< largest outlier offset / mean edge length (uniform in [1/2, 1]
+                                          ///< of it, random sign)
   bool is_eroded = false;                 ///< the input uses the eroded step, the truth the sharp one
   double eroded_width_factor = 2.0;       ///< w_eroded / w (> 1)
   double eroded_height_factor = 0.8;      ///< H_eroded / H (in (0, 1])
@@ -272,6 +298,7 @@ struct Relief {
                                            ///< capped at max(8 h, 2 x singular margin)
   std::vector<double> boundary_distances;  ///< domain distance to the domain boundary
   std::vector<std::uint8_t> is_feature;    ///< 1 on feature vertices (see `Relief_parameters`)
+  std::vector<std::uint8_t> is_outlier;    ///< 1 where an outlier offset was added to the input
 
   std::size_t number_of_vertices() const { return clean_positions.size(); }
   /// returns the sharp relief surface of the truth.
@@ -292,6 +319,19 @@ Relief_parameters relief_preset(const std::string& name);
 /// level, and the noise differs between levels only by its scale. Throws `std::invalid_argument` for
 /// invalid parameters.
 Relief generate_relief(const Relief_parameters& parameters);
+
+/// returns the names of the validation families (BENCHMARKS.md: reliefs the presets do not make): raised and
+/// incised motifs, tanh, ramp and rounded profiles, step half-widths 1 to 8 edges, plane, cylinder and
+/// sphere, and the noise kinds: Gaussian with a large tangential part, sparse outliers, scan-line correlated
+/// noise.
+std::vector<std::string> validation_family_names();
+
+/// returns the parameters of validation family `name`: its motif is drawn from `seed` (random strokes,
+/// arcs, rings, polylines and discs, sized in edges for `target_vertices`), so that defaults chosen on one
+/// set of seeds can be reported on another with other motifs. Throws `std::invalid_argument` for an unknown
+/// name.
+Relief_parameters validation_family(const std::string& name, std::size_t target_vertices, double noise,
+                                    std::uint64_t seed);
 
 /// generates preset `name` with the given size, noise, erosion and seed.
 Relief generate_preset_relief(const std::string& name, std::size_t target_vertices, double noise,
