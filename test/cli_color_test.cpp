@@ -161,6 +161,39 @@ TEST(CliColor, SmoothAlongAveragesTheScalarAlongTheField) {
   EXPECT_GT(changed, 1e-3 * largest);  // the option did something
 }
 
+TEST(CliColor, TheScanNoiseChoosesTheScaleUnlessTheUserDoes) {
+  const Step_directory d;
+  // the step with noise 0.3 l along z
+  prominent::io::Mesh mesh;
+  prominent::io::read_mesh(d.file("step.ply"), mesh);
+  std::mt19937 random(3);
+  std::normal_distribution<double> noise(0, 0.3);
+  for (auto v : mesh.vertices()) {
+    const auto p = mesh.point(v);
+    mesh.point(v) = prominent::io::Kernel::Point_3(p.x(), p.y(), p.z() + noise(random));
+  }
+  prominent::io::write_mesh(d.file("noisy.ply"), mesh);
+  const std::string noisy = quote(d.file("noisy.ply")), out = quote(d.file("out.ply"));
+  const Cli_run adaptive = d.run("color " + noisy + " -o " + out);
+  ASSERT_EQ(adaptive.exit_code, 0) << adaptive.err;
+  EXPECT_NE(adaptive.err.find("radius"), std::string::npos) << adaptive.err;
+  EXPECT_NE(adaptive.err.find("chosen by the scan's noise"), std::string::npos) << adaptive.err;
+  EXPECT_NE(adaptive.err.find("(as the scan's noise asks)"), std::string::npos) << adaptive.err;
+  for (const std::string& fixed : {"--rings 2", "--radius 2.5l", "--fixed-scale"}) {
+    const Cli_run run = d.run("color " + noisy + " -o " + out + " " + fixed);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(run.err.find("chosen by the scan's noise"), std::string::npos) << fixed << run.err;
+  }
+  const Cli_run unsmoothed = d.run("color " + noisy + " -o " + out + " --smooth-along 0");
+  ASSERT_EQ(unsmoothed.exit_code, 0) << unsmoothed.err;
+  EXPECT_EQ(unsmoothed.err.find("smoothed along the field"), std::string::npos) << unsmoothed.err;
+  // the clean step keeps the paper's 2-ring jets and no smoothing
+  const Cli_run clean = d.run("color " + quote(d.file("step.ply")) + " -o " + out);
+  ASSERT_EQ(clean.exit_code, 0) << clean.err;
+  EXPECT_NE(clean.err.find("2 rings"), std::string::npos) << clean.err;
+  EXPECT_EQ(clean.err.find("smoothed along the field"), std::string::npos) << clean.err;
+}
+
 TEST(CliColor, RenderAndCompareWritePngsOfTheRequestedSize) {
   const Step_directory d;
   const std::string colored = d.file("colored.ply");
@@ -234,7 +267,7 @@ TEST(CliColor, BadArgumentsExitTwoWithoutOutput) {
         "render " + input + " -o " + quote(png) + " --view sideways",
         "render " + input + " -o " + quote(d.file("bad.ply")), "color " + input + " -o " + input,
         "color " + input + " -o " + quote(d.file("bad.ply")) + " --method median",
-        "color " + input + " -o " + quote(d.file("bad.ply")) + " --smooth-along 0",
+        "color " + input + " -o " + quote(d.file("bad.ply")) + " --smooth-along -1",
         "color " + input + " -o " + quote(d.file("bad.ply")) + " --smooth-along 2l --smooth-across nan",
         "curves " + input + " -o " + quote(d.file("bad.txt")),
         "compare " + input + " -o " + quote(png) + " --colormap rainbow"}) {

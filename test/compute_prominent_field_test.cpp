@@ -278,3 +278,18 @@ TEST(ProminentField, SurvivesDegenerateTriangles) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ComputeProminentField, AnExplicitNeighbourhoodTurnsTheAdaptiveScaleOff) {
+  namespace params = prominent::parameters;
+  using prominent::internal::field_settings_from;
+  EXPECT_TRUE(field_settings_from(CGAL::parameters::default_values()).is_scale_adaptive);
+  EXPECT_FALSE(field_settings_from(params::neighborhood_rings(2)).is_scale_adaptive);
+  EXPECT_FALSE(
+      field_settings_from(params::neighborhood_radius(prominent::edge_lengths(3))).is_scale_adaptive);
+  EXPECT_FALSE(field_settings_from(params::adaptive_scale(false)).is_scale_adaptive);
+  EXPECT_TRUE(field_settings_from(params::neighborhood_rings(3).adaptive_scale(true)).is_scale_adaptive);
+}
+
+}  // namespace

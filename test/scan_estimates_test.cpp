@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of core/scan_estimates.h: the noise level a scan tells about itself.
+#include <prominent/core/prominent_field.h>
 #include <prominent/core/scan_estimates.h>
 
 #include "support/test_meshes.h"
@@ -75,6 +76,47 @@ TEST(ScanEstimates, AreZeroOnAnEmptyMesh) {
   const prominent::Scan_estimates estimates = prominent::core::estimate_scan(prominent::Array_mesh{});
   EXPECT_EQ(estimates.noise, 0.);
   EXPECT_EQ(estimates.number_of_samples, 0u);
+}
+
+TEST(ScanEstimates, NoiseAdaptedScalesGrowFromTheDefaultsToTheLoudScales) {
+  using S = prominent::Noise_adapted_scales;
+  for (double quiet : {0.0, 0.02, S::quiet_noise}) {
+    EXPECT_EQ(prominent::noise_adapted_scales(quiet).jet_radius, 0.0);
+    EXPECT_EQ(prominent::noise_adapted_scales(quiet).smoothing_along, 0.0);
+  }
+  EXPECT_EQ(prominent::noise_adapted_scales(std::nan("")).jet_radius, 0.0);
+  double previous_radius = S::quiet_jet_radius, previous_smoothing = 0;
+  for (double noise = 0.06; noise <= 0.6; noise += 0.02) {
+    const S scales = prominent::noise_adapted_scales(noise);
+    EXPECT_GE(scales.jet_radius, previous_radius);
+    EXPECT_GE(scales.smoothing_along, previous_smoothing);
+    EXPECT_LE(scales.jet_radius, S::loud_jet_radius);
+    previous_radius = scales.jet_radius;
+    previous_smoothing = scales.smoothing_along;
+  }
+  EXPECT_EQ(prominent::noise_adapted_scales(0.3).jet_radius, S::loud_jet_radius);
+  EXPECT_EQ(prominent::noise_adapted_scales(0.3).smoothing_along, S::loud_smoothing);
+}
+
+TEST(ScanEstimates, TheFieldChainFitsItsJetsToTheNoise) {
+  const prominent::Array_mesh noisy = array_mesh_of(noisy_height_field(0.3, 5));
+  prominent::Field_settings settings;
+  const prominent::Field_values adaptive = prominent::core::compute_prominent_field(noisy, settings);
+  EXPECT_NEAR(adaptive.result.estimated_noise, 0.3 / adaptive.result.median_edge_length, 0.1);
+  EXPECT_EQ(adaptive.result.adaptive_jet_radius, prominent::Noise_adapted_scales::loud_jet_radius);
+  EXPECT_EQ(adaptive.result.adaptive_smoothing, prominent::Noise_adapted_scales::loud_smoothing);
+  EXPECT_NEAR(adaptive.result.differential_quantities.neighborhood_radius,
+              3.0 * adaptive.result.median_edge_length, 1e-12);
+  settings.is_scale_adaptive = false;
+  const prominent::Field_values fixed = prominent::core::compute_prominent_field(noisy, settings);
+  EXPECT_EQ(fixed.result.estimated_noise, -1);
+  EXPECT_EQ(fixed.result.differential_quantities.neighborhood_radius, 0);
+  EXPECT_EQ(fixed.result.differential_quantities.neighborhood_rings, 2);
+  // a clean surface keeps the 2 rings
+  const prominent::Field_values clean =
+      prominent::core::compute_prominent_field(array_mesh_of(noisy_height_field(0.0, 5)), {});
+  EXPECT_EQ(clean.result.adaptive_jet_radius, 0);
+  EXPECT_EQ(clean.result.differential_quantities.neighborhood_rings, 2);
 }
 
 }  // namespace

@@ -311,6 +311,44 @@ TEST(SyntheticRelief, IncisedRoundedAndRampProfilesHaveTheirCurvature) {
   EXPECT_NEAR(slope, -0.25, 1e-12);  // half-way through the blend, half the straight part's -1/2
 }
 
+TEST(SyntheticRelief, ResolvedCurvatureAveragesAcrossTheFeature) {
+  // On a smooth wide step the resolved curvature is close to the curvature; on the ramp its peaks at the
+  // creases are lower and wider, with the same sign.
+  for (const Step_profile profile : {Step_profile::tanh, Step_profile::ramp}) {
+    SCOPED_TRACE(step_profile_name(profile));
+    Relief_parameters p;
+    p.base = {Base_kind::plane, 0.0};
+    p.motif.add_stroke(Vector2d(-0.6, 0.0), Vector2d(0.6, 0.0), 0.2);
+    p.target_vertices = 10000;
+    p.height_in_edges = 4.0;
+    p.half_width_in_edges = 3.0;
+    p.profile = profile;
+    const Relief relief = generate_relief(p);
+    double largest = 0.0, largest_resolved = 0.0, largest_difference = 0.0;
+    for (std::size_t v = 0; v < relief.number_of_vertices(); ++v)
+      if (relief.is_feature[v]) largest = std::max(largest, std::abs(relief.curvatures[v]));
+    std::size_t opposite = 0, features = 0;
+    for (std::size_t v = 0; v < relief.number_of_vertices(); ++v) {
+      if (!relief.is_feature[v]) {
+        EXPECT_EQ(relief.resolved_curvatures[v], relief.curvatures[v]);
+        continue;
+      }
+      ++features;
+      largest_resolved = std::max(largest_resolved, std::abs(relief.resolved_curvatures[v]));
+      largest_difference =
+          std::max(largest_difference, std::abs(relief.resolved_curvatures[v] - relief.curvatures[v]));
+      opposite += relief.resolved_curvatures[v] * relief.curvatures[v] < 0 &&
+                  std::abs(relief.curvatures[v]) > 0.2 * largest;
+    }
+    EXPECT_GT(features, 500u);
+    EXPECT_EQ(opposite, 0u);
+    if (profile == Step_profile::tanh)
+      EXPECT_LT(largest_difference, 0.05 * largest);
+    else
+      EXPECT_LT(largest_resolved, 0.6 * largest);
+  }
+}
+
 TEST(SyntheticRelief, ScanLineNoiseIsCorrelatedAlongTheRowsOnly) {
   Relief_parameters p = relief_preset("plane_rosette_letters");
   p.target_vertices = test_vertices;

@@ -21,6 +21,7 @@
 #include "prominent/compute_coloring.h"
 #include "prominent/core/differential_quantities.h"
 #include "prominent/core/prominent_field.h"
+#include "prominent/core/scan_estimates.h"
 #include "prominent/smooth_along_field.h"
 #include "relief_mesh.h"
 #include "synthetic/synthetic_relief.h"
@@ -44,15 +45,14 @@ namespace {
 namespace synthetic = prominent::synthetic;
 using prominent::Curvature_scalar;
 
-const std::array<std::string, 3> family_names = {"plane_rosette_letters", "cylinder_rings_strokes",
-                                                 "sphere_meander_rings"};
-constexpr std::array<double, 3> noise_levels = {0.0, 0.15, 0.3};
-/// the must-show level and margin of issue 5.
-constexpr double must_show_noise = 0.3, must_show_margin = 0.1;
-constexpr std::size_t default_vertex_count = 60000;
+/// the must-show of issue 12: at noise >= 0.15 the defaults beat the best baseline by this margin, and
+/// score at least `must_show_score` at noise 0.3.
+constexpr double must_show_margin = 0.02, must_show_score = 0.9, must_show_score_noise = 0.3;
+constexpr std::size_t default_vertex_count = 40000;
 constexpr std::array<int, 4> baseline_rings = {2, 3, 4, 5};
-/// the along-field smoothing of kappa(s) [ours]: Gaussian scales along and across the features, in l.
-constexpr double along_sigma = 2.0, across_sigma = 0.5;
+/// --explore: the jet radii (in l; 0: the 2-ring default) and the along-field smoothing scales tried.
+constexpr const char* explored_radii_default = "0,2.5,3,3.5,4,5,6";
+constexpr const char* explored_smoothing_default = "0,1.5";
 
 /// returns the ranks of `values` (1-based, ties get their mean rank).
 std::vector<double> ranks(const std::vector<double>& values) {
@@ -100,137 +100,214 @@ std::vector<double> jet_scalar(const std::vector<prominent::Jet_quantities>& dq,
   return out;
 }
 
+/// returns the list of numbers in `text` ("0,0.15,0.3").
+template <typename T>
+std::vector<T> parse_list(const std::string& text) {
+  std::vector<T> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    if (!item.empty()) out.push_back(static_cast<T>(std::stod(item)));
+    start = comma + 1;
+  }
+  return out;
+}
+
+/// One scored case: a relief and its relief vertices.
+struct Case {
+  synthetic::Relief relief;
+  prominent::io::Mesh mesh;
+  std::vector<std::size_t> relief_vertices;
+  std::vector<double> truth;
+};
+
+Case make_case(const std::string& set, const std::string& family, double noise, std::uint64_t seed,
+               std::size_t vertices) {
+  Case c;
+  c.relief = set == "validation"
+                 ? synthetic::generate_relief(synthetic::validation_family(family, vertices, noise, seed))
+                 : synthetic::generate_preset_relief(family, vertices, noise, false, seed);
+  c.mesh = prominent::benchmark::make_relief_mesh(c.relief);
+  for (std::size_t v = 0; v < c.relief.number_of_vertices(); ++v)
+    if (c.relief.is_feature[v]) c.relief_vertices.push_back(v);
+  c.truth = restrict_to(c.relief.resolved_curvatures, c.relief_vertices);
+  return c;
+}
+
+/// returns kappa(s) of `values`, smoothed along the field with sigma `along` (in l; 0: not smoothed).
+std::vector<double> prominent_scalar(const Case& c, const prominent::Field_values& values, double along,
+                                     int threads, double across_sigma = 0.5) {
+  if (along <= 0) return values.prominent_curvatures;
+  std::vector<Eigen::Vector3d> normals;
+  for (const auto& q : values.differential_quantities) normals.push_back(q.normal);
+  const double l = values.result.median_edge_length;
+  std::vector<double> smoothed(values.prominent_curvatures.size());
+  prominent::smooth_along_field(c.mesh, CGAL::make_property_map(values.prominent_curvatures),
+                                CGAL::make_property_map(values.prominent_directions),
+                                CGAL::make_property_map(smoothed),
+                                prominent::parameters::sigma_along(along * l)
+                                    .sigma_across(across_sigma * l)
+                                    .number_of_threads(threads)
+                                    .vertex_normal_map(CGAL::make_property_map(normals)));
+  return smoothed;
+}
+
+/// The best score of a scalar over a set of scales, and the scale.
+struct Best {
+  double score = -2;
+  int rings = 0;
+  void offer(double s, int r) {
+    if (s > score) score = s, rings = r;
+  }
+};
+
 using prominent::tools::cpu_model;
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t vertex_count = default_vertex_count;
-  std::uint64_t seed = 1;
+  std::string set = "validation", seeds_text = "101", noise_text = "0,0.15,0.3,0.5", only;
   int threads = 0;
+  bool is_explore = false;
+  std::string radii_text = explored_radii_default, smoothing_text = explored_smoothing_default;
+  double across = 0.5;
   CLI::App app{"Ranks colorings against the true relief curvature of synthetic reliefs (Markdown tables)."};
+  app.add_option("--set", set, "presets (the generator's three presets) or validation (its eight families)")
+      ->check(CLI::IsMember({"presets", "validation"}))
+      ->capture_default_str();
+  app.add_option("--seeds", seeds_text, "comma-separated seeds of the reliefs")->capture_default_str();
+  app.add_option("--noise", noise_text, "comma-separated noise levels, in mean edge lengths")
+      ->capture_default_str();
+  app.add_option("--family", only, "only this family");
   app.add_option("--vertices", vertex_count, "target vertices per mesh")->capture_default_str();
-  app.add_option("--seed", seed, "random seed of the reliefs")->capture_default_str();
   app.add_option("--threads", threads, "threads (0: TBB chooses)")->capture_default_str();
+  app.add_flag("--explore", is_explore,
+               "instead of the table: CSV of the prominent coloring's score at every explored jet radius "
+               "and along-field smoothing, with the scan's noise estimate (to choose the scale rule)");
+  app.add_option("--radii", radii_text, "--explore: jet radii in l (0: 2 rings)")->capture_default_str();
+  app.add_option("--smoothing", smoothing_text, "--explore: along-field sigmas in l (0: none)")
+      ->capture_default_str();
+  app.add_option("--across", across, "--explore: the along-field sigma across, in l")->capture_default_str();
   if (const auto exit_code = prominent::tools::parse_arguments(app, argc, argv)) return *exit_code;
+  const std::vector<double> explored_radii = parse_list<double>(radii_text);
+  const std::vector<double> explored_smoothing = parse_list<double>(smoothing_text);
+  const std::vector<std::uint64_t> seeds = parse_list<std::uint64_t>(seeds_text);
+  const std::vector<double> noise_levels = parse_list<double>(noise_text);
+  std::vector<std::string> families =
+      set == "validation" ? synthetic::validation_family_names() : synthetic::relief_preset_names();
+  if (!only.empty()) families = {only};
 
   std::string command;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
   char date[64];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  std::printf("### Coloring quality\n\n- command: `%s`\n", command.c_str());
-  std::printf("- machine: %u logical CPUs (nproc), %s; date %s\n", std::thread::hardware_concurrency(),
-              cpu_model().c_str(), date);
-  std::printf(
-      "- %zu target vertices per mesh, seed %llu; Spearman rank correlation over relief vertices between the "
-      "scalar on the noisy mesh and the clean surface's normal curvature along the true direction; every "
-      "scalar from the jets the field uses (2 rings, degree 3: the library defaults), and [in brackets] at "
-      "its best ring count of 2-5, chosen against the truth\n\n",
-      vertex_count, static_cast<unsigned long long>(seed));
-  std::printf(
-      "| family | noise | relief vertices | prominent kappa(s) [best rings] | kappa(s) smoothed along the "
-      "field | "
-      "mean [best] | maximal k1 [best] | max(k1, k2) [best] | margin, same jets (>= %.1f at noise %.1f?) | "
-      "margin, each at its best rings | field time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
-      must_show_margin, must_show_noise);
-  bool is_shown = true, is_shown_tuned = true;
+  if (is_explore) {
+    std::printf("family,seed,noise,estimated_noise,relief_vertices");
+    for (double r : explored_radii)
+      for (double a : explored_smoothing) std::printf(",r%g_s%g", r, a);
+    std::printf("\n");
+  } else {
+    std::printf("### Coloring quality\n\n- command: `%s`\n", command.c_str());
+    std::printf("- machine: %u logical CPUs (nproc), %s; date %s\n", std::thread::hardware_concurrency(),
+                cpu_model().c_str(), date);
+    std::printf(
+        "- set %s, %zu target vertices per mesh, seeds %s; Spearman rank correlation over relief vertices "
+        "between the scalar on the noisy mesh and the clean surface's normal curvature along the true "
+        "direction. Prominent at the library's defaults (its scale chosen from the scan), and [in brackets] "
+        "each coloring at its best ring count of 2-5, chosen against the truth (an oracle: the baselines' "
+        "best case)\n\n",
+        set.c_str(), vertex_count, seeds_text.c_str());
+    std::printf(
+        "| family | seed | noise | estimated noise (l) | relief vertices | prominent, defaults | prominent "
+        "[best rings] | mean [best rings] | maximal k1 [best rings] | margin: defaults minus the best "
+        "baseline | field time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  }
+  bool is_shown = true;
+  double worst_margin = 1, worst_score_at_03 = 1;
   try {
-    for (const std::string& family : family_names)
-      for (double noise : noise_levels) {
-        std::fprintf(stderr, "coloring_quality: %s, noise %g\n", family.c_str(), noise);
-        const synthetic::Relief relief =
-            synthetic::generate_preset_relief(family, vertex_count, noise, false, seed);
-        const prominent::io::Mesh mesh = prominent::benchmark::make_relief_mesh(relief);
-        std::vector<std::size_t> relief_vertices;
-        for (std::size_t v = 0; v < relief.number_of_vertices(); ++v)
-          if (relief.is_feature[v]) relief_vertices.push_back(v);
-        const std::vector<double> truth = restrict_to(relief.curvatures, relief_vertices);
-
-        prominent::Field_settings settings;
-        settings.threads = threads;
-        const auto start = std::chrono::steady_clock::now();
-        const prominent::Field_values values =
-            prominent::core::compute_prominent_field(prominent::io::to_array_mesh(mesh), settings);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (!values.result.is_solved) throw std::runtime_error("the field solve failed on " + family);
-        const double prominent_score =
-            spearman(restrict_to(values.prominent_curvatures, relief_vertices), truth);
-        std::vector<Eigen::Vector3d> normals;
-        for (const auto& q : values.differential_quantities) normals.push_back(q.normal);
-        const double l = values.result.median_edge_length;
-        std::vector<double> smoothed(values.prominent_curvatures.size());
-        prominent::smooth_along_field(mesh, CGAL::make_property_map(values.prominent_curvatures),
-                                      CGAL::make_property_map(values.prominent_directions),
-                                      CGAL::make_property_map(smoothed),
-                                      prominent::parameters::sigma_along(along_sigma * l)
-                                          .sigma_across(across_sigma * l)
-                                          .number_of_threads(threads)
-                                          .vertex_normal_map(CGAL::make_property_map(normals)));
-        const double smoothed_score = spearman(restrict_to(smoothed, relief_vertices), truth);
-        // prominent at its own best ring count (the same oracle as the baselines')
-        double best_prominent = prominent_score;
-        int best_prominent_rings = settings.jets.rings;
-        for (int rings : baseline_rings) {
-          if (rings == settings.jets.rings) continue;
-          prominent::Field_settings other_settings = settings;
-          other_settings.jets.rings = rings;
-          const auto other =
-              prominent::core::compute_prominent_field(prominent::io::to_array_mesh(mesh), other_settings);
-          if (!other.result.is_solved) continue;
-          const double score = spearman(restrict_to(other.prominent_curvatures, relief_vertices), truth);
-          if (score > best_prominent) best_prominent = score, best_prominent_rings = rings;
-        }
-
-        std::array<double, 3> same_jets{}, best{-2, -2, -2};
-        std::array<int, 3> best_rings{};
-        const std::array<Curvature_scalar, 3> kinds = {Curvature_scalar::mean, Curvature_scalar::maximal,
-                                                       Curvature_scalar::maximal_signed};
-        for (int rings : baseline_rings) {
-          prominent::Differential_quantities_settings cs;
-          cs.rings = rings;
-          cs.threads = threads;
-          std::vector<prominent::Jet_quantities> dq = values.differential_quantities;
-          if (rings != settings.jets.rings)
-            prominent::core::estimate_differential_quantities(prominent::io::to_array_mesh(mesh), cs, dq);
-          for (std::size_t k = 0; k < kinds.size(); ++k) {
-            const double score = spearman(restrict_to(jet_scalar(dq, kinds[k]), relief_vertices), truth);
-            if (rings == settings.jets.rings) same_jets[k] = score;
-            if (score > best[k]) best[k] = score, best_rings[k] = rings;
+    for (const std::string& family : families)
+      for (std::uint64_t seed : seeds)
+        for (double noise : noise_levels) {
+          std::fprintf(stderr, "coloring_quality: %s, seed %llu, noise %g\n", family.c_str(),
+                       static_cast<unsigned long long>(seed), noise);
+          const Case c = make_case(set, family, noise, seed, vertex_count);
+          const prominent::Array_mesh array = prominent::io::to_array_mesh(c.mesh);
+          prominent::Scan_estimate_settings scan_settings;
+          scan_settings.threads = threads;
+          const prominent::Scan_estimates scan = prominent::core::estimate_scan(array, scan_settings);
+          const auto score = [&](const std::vector<double>& scalar) {
+            return spearman(restrict_to(scalar, c.relief_vertices), c.truth);
+          };
+          if (is_explore) {
+            std::printf("%s,%llu,%g,%.4f,%zu", family.c_str(), static_cast<unsigned long long>(seed), noise,
+                        scan.noise, c.relief_vertices.size());
+            for (double r : explored_radii) {
+              prominent::Field_settings settings;
+              settings.threads = threads;
+              settings.is_scale_adaptive = false;
+              if (r > 0) settings.jets.radius = prominent::edge_lengths(r);
+              const prominent::Field_values values =
+                  prominent::core::compute_prominent_field(array, settings);
+              for (double a : explored_smoothing)
+                std::printf(",%.4f", values.result.is_solved
+                                         ? score(prominent_scalar(c, values, a, threads, across))
+                                         : -2.0);
+            }
+            std::printf("\n");
+            std::fflush(stdout);
+            continue;
           }
+          prominent::Field_settings settings;
+          settings.threads = threads;
+          const auto start = std::chrono::steady_clock::now();
+          const prominent::Field_values values = prominent::core::compute_prominent_field(array, settings);
+          const double seconds =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          if (!values.result.is_solved) throw std::runtime_error("the field solve failed on " + family);
+          // the defaults of `prominent color`: the jets and the along-field smoothing the noise asks for
+          const double defaults =
+              score(prominent_scalar(c, values, values.result.adaptive_smoothing, threads));
+          Best prominent_best, mean_best, maximal_best;
+          for (int rings : baseline_rings) {
+            prominent::Field_settings ring_settings;
+            ring_settings.threads = threads;
+            ring_settings.is_scale_adaptive = false;
+            ring_settings.jets.rings = rings;
+            const auto other = prominent::core::compute_prominent_field(array, ring_settings);
+            if (other.result.is_solved) prominent_best.offer(score(other.prominent_curvatures), rings);
+            mean_best.offer(score(jet_scalar(other.differential_quantities, Curvature_scalar::mean)), rings);
+            maximal_best.offer(score(jet_scalar(other.differential_quantities, Curvature_scalar::maximal)),
+                               rings);
+          }
+          const double margin = defaults - std::max(mean_best.score, maximal_best.score);
+          const bool passes = (noise < 0.15 || margin >= must_show_margin) &&
+                              (noise != must_show_score_noise || defaults >= must_show_score);
+          if (noise >= 0.15) worst_margin = std::min(worst_margin, margin);
+          if (noise == must_show_score_noise) worst_score_at_03 = std::min(worst_score_at_03, defaults);
+          is_shown = is_shown && passes;
+          std::printf(
+              "| %s | %llu | %.2f | %.3f | %zu | **%.3f** | %.3f [%d] | %.3f [%d] | %.3f [%d] | %+.3f%s | "
+              "%.2f |\n",
+              family.c_str(), static_cast<unsigned long long>(seed), noise, scan.noise,
+              c.relief_vertices.size(), defaults, prominent_best.score, prominent_best.rings, mean_best.score,
+              mean_best.rings, maximal_best.score, maximal_best.rings, margin, passes ? "" : " **no**",
+              seconds);
+          std::fflush(stdout);
         }
-        const double same_jets_margin = prominent_score - std::max(same_jets[0], same_jets[1]);
-        const double best_baseline = std::max({best[0], best[1]});
-        const double margin = best_prominent - best_baseline;
-        const bool is_checked = noise == must_show_noise;
-        if (is_checked && same_jets_margin < must_show_margin) is_shown = false;
-        if (is_checked && margin < must_show_margin) is_shown_tuned = false;
-        const auto verdict = [&](double m) {
-          return is_checked ? (m >= must_show_margin ? " yes" : " **no**") : "";
-        };
-        std::printf(
-            "| %s | %.2f | %zu | **%.3f** [%.3f, %d rings] | %.3f | %.3f [%.3f, %d rings] | %.3f [%.3f, %d] "
-            "| "
-            "%.3f [%.3f, %d] | %+.3f%s | %+.3f%s | %.2f |\n",
-            family.c_str(), noise, relief_vertices.size(), prominent_score, best_prominent,
-            best_prominent_rings, smoothed_score, same_jets[0], best[0], best_rings[0], same_jets[1], best[1],
-            best_rings[1], same_jets[2], best[2], best_rings[2], same_jets_margin, verdict(same_jets_margin),
-            margin, verdict(margin), seconds);
-        std::fflush(stdout);
-      }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "coloring_quality: %s\n", e.what());
     return 1;
   }
-  std::printf(
-      "\nMargins: prominent minus the better of mean and maximal (k1); 'same jets': all from the jets the "
-      "field uses (2 rings); 'best rings': each scalar at its own best ring count of 2-5, chosen against the "
-      "truth (prominent too). Smoothed: kappa(s) averaged along the field's feature lines (sigma %.1f l "
-      "along, "
-      "%.1f l across), not in the margins. Must show (>= %.1f at noise %.1f on every family): same jets %s; "
-      "best rings %s.\n",
-      along_sigma, across_sigma, must_show_margin, must_show_noise, is_shown ? "**met**" : "**not met**",
-      is_shown_tuned ? "**met**" : "**not met**");
+  if (!is_explore)
+    std::printf(
+        "\nMargin: prominent at its defaults minus the better of mean and maximal curvature, each at its "
+        "best ring count. Must show (issue 12): margin >= %.2f at noise >= 0.15 and a score >= %.1f at noise "
+        "%.1f, on every case: **%s** (smallest margin at noise >= 0.15: %+.3f; lowest score at noise %.1f: "
+        "%.3f).\n",
+        must_show_margin, must_show_score, must_show_score_noise, is_shown ? "met" : "not met", worst_margin,
+        must_show_score_noise, worst_score_at_03);
   return 0;
 }

@@ -6,6 +6,7 @@
 //   gt_feature                1 on feature vertices, 0 elsewhere
 //   gt_nx gt_ny gt_nz         outward unit normal of the clean surface
 //   gt_curvature              normal curvature of the clean surface along gt_dir (convex positive)
+//   gt_resolved_curvature     the same averaged across the feature over the mesh's resolution (h / 2)
 // Deterministic: the same arguments give the same file on every machine.
 // Exit codes: 0 written, 1 generation or output failed, 2 bad arguments.
 
@@ -45,14 +46,16 @@ io::Vertex_table ground_truth(const synthetic::Relief& relief) {
   };
   add_vector("gt_", relief.clean_positions, {"x", "y", "z"});
   add_vector("gt_dir_", relief.directions, {"x", "y", "z"});
-  std::vector<float> feature(n), curvature(n);
+  std::vector<float> feature(n), curvature(n), resolved(n);
   for (std::size_t v = 0; v < n; ++v) {
     feature[v] = relief.is_feature[v] ? 1.0f : 0.0f;
     curvature[v] = static_cast<float>(relief.curvatures[v]);
+    resolved[v] = static_cast<float>(relief.resolved_curvatures[v]);
   }
   table.add("gt_feature", std::move(feature));
   add_vector("gt_", relief.clean_normals, {"nx", "ny", "nz"});
   table.add("gt_curvature", std::move(curvature));
+  table.add("gt_resolved_curvature", std::move(resolved));
   return table;
 }
 

@@ -17,6 +17,7 @@ struct Compare_options {
   std::string input;
   std::string output;
   Coloring_options coloring;
+  Smoothing_options smoothing;
   View_options view;
   bool is_shaded = false;
   bool has_labels = true;
@@ -46,7 +47,8 @@ void run_compare(const Compare_options& options) {
   for (const auto& [name, kind] :
        {std::pair{"mean", Curvature_scalar::mean}, std::pair{"max", Curvature_scalar::maximal},
         std::pair{"prominent", Curvature_scalar::prominent}}) {
-    const std::vector<double> scalars = curvature_scalars(values, kind);
+    const std::vector<double> scalars =
+        coloring_scalars(loaded.mesh, values, kind, options.smoothing, options.common.threads, messages);
     scene.colors = map_colors(
         scalars, make_mapping(scalars, options.coloring, std::string(name) + " curvature", messages));
     panels.push_back(final_image(render::render(scene, colored), options.view));
@@ -66,6 +68,7 @@ Command add_compare_command(CLI::App& app) {
       app, "compare", "one PNG with the mesh and its mean, maximal and prominent colourings side by side",
       "output .png", run_compare, [](CLI::App& command, Compare_options& options) {
         add_coloring_options(command, options.coloring);
+        add_smoothing_options(command, options.smoothing);
         add_view_options(command, options.view, "800x800");
         command.add_flag("--shaded", options.is_shaded, "multiply the colourings by the lighting");
         command.add_flag("!--no-labels", options.has_labels, "no label row above the panels");

@@ -20,6 +20,7 @@ struct Render_options {
   std::string output;
   std::string color_by = "auto";
   Coloring_options coloring;
+  Smoothing_options smoothing;
   View_options view;
   bool has_field = false;
   double glyph_spacing = 14;
@@ -68,7 +69,9 @@ void run_render(const Render_options& options) {
       throw std::runtime_error(options.input + ": has no vertex colours (red green blue)");
     }
   } else if (scalar_names.count(options.color_by)) {
-    const std::vector<double> scalars = curvature_scalars(field_values(), scalar_names.at(options.color_by));
+    const std::vector<double> scalars =
+        coloring_scalars(loaded.mesh, field_values(), scalar_names.at(options.color_by), options.smoothing,
+                         options.common.threads, messages);
     colors = map_colors(scalars,
                         make_mapping(scalars, options.coloring, options.color_by + " curvature", messages));
   } else if (options.color_by != "none") {
@@ -128,6 +131,7 @@ Command add_render_command(CLI::App& app) {
                 "input, colors (its red green blue), none, or auto (colors if present, else none)")
             ->capture_default_str();
         add_coloring_options(command, options.coloring);
+        add_smoothing_options(command, options.smoothing);
         add_view_options(command, options.view, "1600x1200");
         command.add_flag("--field", options.has_field,
                          "draw the prominent field as short red lines (stored prominent_x/y/z if present)");

@@ -87,8 +87,19 @@ void print_field_parameters(const Messages& messages, const Field_settings& sett
   line.precision(6);
   line << "median edge length l = " << l;
   messages.print(line.str());
-  messages.print("jets: degree " + std::to_string(result.differential_quantities.jet_degree) + ", " +
-                 std::to_string(result.differential_quantities.neighborhood_rings) + " rings");
+  const Differential_quantities_result& jets = result.differential_quantities;
+  line.str("");
+  line << "jets: degree " << jets.jet_degree << ", ";
+  if (jets.neighborhood_radius > 0)
+    line << "radius " << describe_length(edge_lengths(jets.neighborhood_radius / l), l);
+  else
+    line << jets.neighborhood_rings << " rings";
+  if (result.estimated_noise >= 0) {
+    line.precision(3);
+    line << (result.adaptive_jet_radius > 0 ? ", chosen by the scan's noise " : "; the scan's noise ")
+         << result.estimated_noise << " l";
+  }
+  messages.print(line.str());
   messages.print("base scale sigma_b = " + describe_length(settings.base_scale, l));
   messages.print("fit radius R = " + describe_length(settings.fit_radius, l));
   line.str("");
@@ -156,9 +167,19 @@ void print_field_summary(const Messages& messages, const Prominent_field_result&
 }
 
 void add_field_chain_options(CLI::App& command, Field_chain_options& options) {
-  command.add_option("--rings", options.settings.jets.rings, "k-ring neighbourhood of the jet fit")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
+  command
+      .add_option(
+          "--rings", options.rings,
+          "k-ring neighbourhood of the jet fit (default: 2 rings, or the radius the scan's noise asks "
+          "for)")
+      ->check(CLI::Range(1, 64));
+  command
+      .add_option("--radius", options.jet_radius,
+                  "radius of the jet fit's neighbourhood instead of rings: a length or a multiple of l "
+                  "(default: chosen from the scan's noise)")
+      ->check(length_validator());
+  command.add_flag("--fixed-scale", options.is_fixed_scale,
+                   "jets of 2 rings whatever the noise (the scale the paper uses; off: the noise chooses)");
   command.add_option("--degree", options.settings.jets.degree, "degree of the fitted jet")
       ->check(CLI::Range(2, 4))
       ->capture_default_str();
@@ -209,6 +230,9 @@ void add_field_chain_options(CLI::App& command, Field_chain_options& options) {
 
 Field_settings resolve_field_settings(const Field_chain_options& options, int threads) {
   Field_settings settings = options.settings;
+  if (options.rings) settings.jets.rings = *options.rings;
+  if (!options.jet_radius.empty()) settings.jets.radius = parse_length(options.jet_radius);
+  settings.is_scale_adaptive = !options.rings && options.jet_radius.empty() && !options.is_fixed_scale;
   if (!options.base_scale.empty()) settings.base_scale = parse_length(options.base_scale);
   if (!options.fit_radius.empty()) settings.fit_radius = parse_length(options.fit_radius);
   if (!options.strength_threshold.empty())

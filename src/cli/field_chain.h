@@ -12,6 +12,7 @@
 
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace prominent::cli {
@@ -19,7 +20,10 @@ namespace prominent::cli {
 /// The field chain's options as given on the command line; lengths and names are resolved by
 /// `resolve_field_settings`.
 struct Field_chain_options {
-  Field_settings settings;  ///< the library's defaults, overridden by the options
+  Field_settings settings;   ///< the library's defaults, overridden by the options
+  std::optional<int> rings;  ///< given: the jets use these rings, not the scale the noise chooses
+  std::string jet_radius;    ///< given: the jets use this radius
+  bool is_fixed_scale = false;
   std::string base_scale, fit_radius, strength_threshold;
   std::string representation, solver;
 };

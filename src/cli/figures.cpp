@@ -57,6 +57,51 @@ std::vector<double> curvature_scalars(const Field_values& values, Curvature_scal
   return scalars;
 }
 
+void add_smoothing_options(CLI::App& command, Smoothing_options& options) {
+  options.across = length_text(Along_field_settings{}.sigma_across);
+  command
+      .add_option(
+          "--smooth-along", options.along,
+          "average the scalar along the prominent field's feature lines, Gaussian of this sigma along "
+          "them (e.g. 2l; 0 or off: none; default: the prominent coloring as the scan's noise asks, from 0 "
+          "on clean scans to 1.5l at noise 0.15l and above)")
+      ->check(CLI::IsMember({"0", "off"}) | length_validator());
+  command
+      .add_option("--smooth-across", options.across,
+                  "the along-field Gaussian's sigma across the feature lines")
+      ->check(length_validator())
+      ->capture_default_str();
+}
+
+std::vector<double> coloring_scalars(const io::Mesh& mesh, const Field_values& values, Curvature_scalar kind,
+                                     const Smoothing_options& options, int threads,
+                                     const Messages& messages) {
+  std::vector<double> scalars = curvature_scalars(values, kind);
+  const double l = values.result.median_edge_length;
+  Length along = edge_lengths(0);
+  const bool is_off = options.along == "0" || options.along == "off";
+  if (is_off) return scalars;
+  if (!options.along.empty())
+    along = parse_length(options.along);
+  else if (kind == Curvature_scalar::prominent)
+    along = edge_lengths(values.result.adaptive_smoothing);
+  if (!(along.resolve(l) > 0)) return scalars;
+  // the scalar averaged along the field's feature lines (doc/method.md §13, benchmark/RESULTS-coloring.md)
+  Along_field_settings settings;
+  settings.sigma_along = along;
+  settings.sigma_across = parse_length(options.across);
+  settings.threads = threads;
+  std::vector<Eigen::Vector3d> normals;
+  normals.reserve(scalars.size());
+  for (const auto& dq : values.differential_quantities) normals.push_back(dq.normal);
+  std::vector<double> smoothed = core::smooth_along_field(io::to_array_mesh(mesh), scalars,
+                                                          values.prominent_directions, normals, settings);
+  messages.print("smoothed along the field: sigma " + describe_length(along, l) + " along, " +
+                 describe_length(settings.sigma_across, l) + " across" +
+                 (options.along.empty() ? " (as the scan's noise asks)" : ""));
+  return smoothed;
+}
+
 void add_coloring_options(CLI::App& command, Coloring_options& options) {
   const Coloring_settings defaults;
   options.transfer = name_of(transfer_names, defaults.transfer);

@@ -8,6 +8,7 @@
 #include "common.h"
 
 #include <prominent/compute_coloring.h>
+#include <prominent/core/along_field.h>
 #include <prominent/core/prominent_field.h>
 #include <prominent/io/mesh_io.h>
 #include <prominent/render/render.h>
@@ -24,6 +25,19 @@ const std::map<std::string, Curvature_scalar>& curvature_scalar_names();
 std::string scalar_column_name(Curvature_scalar kind);
 /// returns a curvature scalar of every vertex.
 std::vector<double> curvature_scalars(const Field_values& values, Curvature_scalar kind);
+
+/// The along-field smoothing of a colouring, as given on the command line.
+struct Smoothing_options {
+  std::string along;   ///< sigma along the feature lines; empty: as the scan's noise asks (prominent only)
+  std::string across;  ///< sigma across them
+};
+/// adds --smooth-along and --smooth-across.
+void add_smoothing_options(CLI::App& command, Smoothing_options& options);
+/// returns the scalar `kind` of `values` on `mesh`, averaged along the prominent field's feature lines with
+/// the sigma of `options`, or for the prominent scalar when none is given, the one the scan's noise asks
+/// for (`Prominent_field_result::adaptive_smoothing`); prints what it did.
+std::vector<double> coloring_scalars(const io::Mesh& mesh, const Field_values& values, Curvature_scalar kind,
+                                     const Smoothing_options& options, int threads, const Messages& messages);
 
 /// How scalars become colours, as given on the command line (the fields of `Coloring_settings`).
 struct Coloring_options {

@@ -4,6 +4,7 @@
 #include <prominent/core/base_normals.h>
 #include <prominent/core/differential_quantities.h>
 #include <prominent/core/relief_directions.h>
+#include <prominent/core/scan_estimates.h>
 #include <prominent/core/smooth_field.h>
 
 #include "core/feature_direction_rule.h"
@@ -60,9 +61,18 @@ Field_values compute_prominent_field(const Array_mesh& mesh, const Field_setting
   result.number_of_vertices = n;
   Stage_clock clock(settings.progress, values.stage_seconds);
 
+  Differential_quantities_settings jets = settings.jets;
+  if (settings.is_scale_adaptive && !(jets.radius.value > 0)) {
+    Scan_estimate_settings scan;
+    scan.threads = settings.threads;
+    result.estimated_noise = estimate_scan(mesh, scan).noise;
+    const Noise_adapted_scales scales = noise_adapted_scales(result.estimated_noise);
+    result.adaptive_jet_radius = scales.jet_radius;
+    result.adaptive_smoothing = scales.smoothing_along;
+    if (result.adaptive_jet_radius > 0) jets.radius = edge_lengths(result.adaptive_jet_radius);
+  }
   result.differential_quantities = estimate_differential_quantities(
-      mesh, with_execution(settings.jets, settings.threads, clock.progress_of(0)),
-      values.differential_quantities);
+      mesh, with_execution(jets, settings.threads, clock.progress_of(0)), values.differential_quantities);
   result.median_edge_length = result.differential_quantities.median_edge_length;
   clock.lap("jets");
 

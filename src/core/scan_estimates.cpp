@@ -101,3 +101,17 @@ Scan_estimates estimate_scan(const Array_mesh& mesh, const Scan_estimate_setting
 }
 
 }  // namespace prominent::core
+
+namespace prominent {
+
+Noise_adapted_scales noise_adapted_scales(double noise) {
+  using S = Noise_adapted_scales;
+  S scales;
+  if (!(noise > S::quiet_noise)) return scales;
+  const double t = std::min(1.0, (noise - S::quiet_noise) / (S::loud_noise - S::quiet_noise));
+  scales.jet_radius = S::quiet_jet_radius + t * (S::loud_jet_radius - S::quiet_jet_radius);
+  scales.smoothing_along = t * S::loud_smoothing;
+  return scales;
+}
+
+}  // namespace prominent

@@ -207,6 +207,11 @@ struct Smooth_field_result {
 struct Field_settings {
   /// the jets (its `threads` and `progress` are not used: the chain's are)
   Differential_quantities_settings jets;
+  /// true: the jets' neighbourhood follows the scan's noise (`core::estimate_scan`): the radius of
+  /// `noise_adapted_scales(noise)` where the noise asks for one, `jets.rings` otherwise (doc/method.md §13);
+  /// ignored when `jets.radius` is set. The named parameters
+  /// `neighborhood_rings` and `neighborhood_radius`, and the CLI's --rings and --radius, turn it off.
+  bool is_scale_adaptive = true;
   /// sigma_b of the base normals, see `Base_normals_settings::base_scale`
   Length base_scale = Base_normals_settings{}.base_scale;
   /// R of the height image and step-edge fit, see `Relief_directions_settings::fit_radius`
@@ -239,6 +244,13 @@ struct Field_settings {
 /// What `compute_prominent_field` did.
 struct Prominent_field_result {
   bool is_solved = false;  ///< the field solve succeeded
+  /// the scan's noise (`Scan_estimates::noise`, in l) when the scale was adaptive, else -1
+  double estimated_noise = -1;
+  /// the jets' radius the noise chose, in l; 0 when the jets used their rings (or a given radius)
+  double adaptive_jet_radius = 0;
+  /// the along-field smoothing of the prominent coloring the noise asks for, in l (0: none); the chain
+  /// does not apply it (`smooth_along_field` does), it reports it
+  double adaptive_smoothing = 0;
   Differential_quantities_result differential_quantities;
   Base_normals_result base_normals;
   Relief_directions_result relief_directions;

@@ -33,6 +33,20 @@ struct Scan_estimate_settings {
   int threads = 0;
 };
 
+/// The scales the scan's noise asks for (doc/method.md §13: the rule, and the runs that chose it on the
+/// validation families' tuning seed; reported on other seeds). Below `quiet_noise` l of noise the defaults
+/// stand (2-ring jets, no smoothing); from there to `loud_noise` l they grow linearly to jets of radius
+/// `loud_jet_radius` l and a prominent coloring averaged along the field with sigma `loud_smoothing` l.
+struct Noise_adapted_scales {
+  static constexpr double quiet_noise = 0.05, loud_noise = 0.15;
+  static constexpr double quiet_jet_radius = 2.5, loud_jet_radius = 3.0, loud_smoothing = 1.5;
+  double jet_radius = 0;       ///< in l; 0: the jets' default rings
+  double smoothing_along = 0;  ///< sigma along the feature lines, in l; 0: no smoothing
+};
+
+/// returns the scales for noise `noise` (in l, `Scan_estimates::noise`).
+Noise_adapted_scales noise_adapted_scales(double noise);
+
 namespace core {
 
 /// estimates the noise of `mesh` (see `Scan_estimates`); a mesh without usable 2-rings gets noise 0.

@@ -90,6 +90,10 @@ template <typename NamedParameters>
 Field_settings field_settings_from(const NamedParameters& np) {
   Field_settings settings = with_execution_parameters(Field_settings{}, np);
   settings.jets = differential_quantities_settings_from(np);
+  // an explicit neighbourhood wins over the one the scan's noise would choose
+  settings.is_scale_adaptive = !has_parameter<NamedParameters, internal_np::neighborhood_rings_t>() &&
+                               !has_parameter<NamedParameters, internal_np::neighborhood_radius_t>();
+  override_from(np, internal_np::adaptive_scale, settings.is_scale_adaptive);
   settings.base_scale = base_normals_settings_from(np).base_scale;
   settings.fit_radius = relief_directions_settings_from(np).fit_radius;
   override_from(np, internal_np::curvature_threshold, settings.curvature_threshold);

@@ -53,6 +53,7 @@ void validate(const Relief_parameters& p) {
   if (p.is_eroded && !(p.eroded_height_factor > 0.0 && p.eroded_height_factor <= 1.0))
     fail("the eroded height factor must be in (0, 1]");
   if (!(p.jitter >= 0.0 && p.jitter < maximal_jitter)) fail("the jitter must be in [0, 0.3)");
+  if (!(p.resolution_in_edges >= 0.0)) fail("the resolution must be non-negative");
   if (!(p.feature_band > 0.0) || !(p.singular_margin_in_edges >= 0.0) || !(p.boundary_margin_in_edges >= 0.0))
     fail("feature band and margins must be non-negative");
   if (p.base.kind != Base_kind::plane && !(p.base.radius > 0.0)) fail("the base radius must be positive");
@@ -197,6 +198,25 @@ Relief generate_relief(const Relief_parameters& parameters) {
     const Eigen::Vector3d& normal = relief.smooth_input_normals[v];
     const Eigen::Vector3d u_direction = p.base.frame(uv).position_u;
     input_tangents[v] = (u_direction - u_direction.dot(normal) * normal).normalized();
+  }
+
+  // The curvature at the mesh's resolution: a Gaussian average along the domain direction, by the rule of
+  // nine points over +-2 sigma.
+  relief.resolved_curvatures = relief.curvatures;
+  const double resolution = p.resolution_in_edges * relief.grid_spacing;
+  if (resolution > 0.0) {
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!relief.is_feature[v]) continue;
+      const Eigen::Vector2d& uv = relief.domain_points[v];
+      const Eigen::Vector2d along = clean.sample(uv).domain_direction;
+      double sum = 0.0, weights = 0.0;
+      for (int k = -4; k <= 4; ++k) {
+        const double offset = 0.5 * k * resolution, weight = std::exp(-0.125 * k * k);
+        sum += weight * (k == 0 ? relief.curvatures[v] : clean.sample(uv + offset * along).normal_curvature);
+        weights += weight;
+      }
+      relief.resolved_curvatures[v] = sum / weights;
+    }
   }
 
   // Edge lengths of the noise-free input: grid rows, grid columns and one diagonal per quad.

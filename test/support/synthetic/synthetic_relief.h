@@ -266,6 +266,7 @@ struct Relief_parameters {
   double eroded_height_factor = 0.8;      ///< H_eroded / H (in (0, 1])
   double jitter = 0.2;                    ///< grid jitter / grid spacing, in [0, 0.3)
   double feature_band = 1.5;              ///< feature vertices have |d| < feature_band w
+  double resolution_in_edges = 0.5;       ///< sigma of `Relief::resolved_curvatures`, in edges
   double singular_margin_in_edges = 2.0;  ///< ... and are this far from where d is not smooth
   double boundary_margin_in_edges = 4.0;  ///< ... and from the domain boundary
   std::uint64_t seed = 1;
@@ -291,9 +292,13 @@ struct Relief {
   std::vector<Eigen::Vector3d> clean_positions;
   std::vector<Eigen::Vector3d> clean_normals;
   std::vector<Eigen::Vector3d>
-      directions;                        ///< unit, tangent, perpendicular to the feature curves (line field)
-  std::vector<double> curvatures;        ///< normal curvature of the clean surface along `directions`
-  std::vector<double> signed_distances;  ///< d in the domain
+      directions;                  ///< unit, tangent, perpendicular to the feature curves (line field)
+  std::vector<double> curvatures;  ///< normal curvature of the clean surface along `directions`
+  /// on feature vertices: `curvatures` averaged across the feature curve with a Gaussian of sigma
+  /// `Relief_parameters::resolution_in_edges` h, the curvature a mesh of spacing h can show (a crease's
+  /// curvature is a spike no sampling resolves); elsewhere `curvatures`
+  std::vector<double> resolved_curvatures;
+  std::vector<double> signed_distances;    ///< d in the domain
   std::vector<double> singular_distances;  ///< lower bound of the domain distance to where d is not smooth,
                                            ///< capped at max(8 h, 2 x singular margin)
   std::vector<double> boundary_distances;  ///< domain distance to the domain boundary
