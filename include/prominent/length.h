@@ -2,6 +2,12 @@
 #ifndef PROMINENT_LENGTH_H
 #define PROMINENT_LENGTH_H
 
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <string_view>
+
 namespace prominent {
 
 /// A length given either in the mesh's own units or as a multiple of the mesh scale `l`
@@ -27,6 +33,26 @@ inline Length edge_lengths(double factor) {
 /// returns a length in the mesh's own units.
 inline Length absolute_length(double value) {
   return Length{value, false};
+}
+
+/// returns the length written as a positive number in mesh units ("0.25") or a multiple of the mesh scale
+/// ("2.5l" or "2.5L"), as the CLI's options and the Python module's keyword arguments take it; nothing
+/// for any other text.
+inline std::optional<Length> parse_length(std::string_view text) {
+  const bool is_relative = !text.empty() && (text.back() == 'l' || text.back() == 'L');
+  const std::string_view number = is_relative ? text.substr(0, text.size() - 1) : text;
+  double value = 0;
+  const char* last = number.data() + number.size();
+  const auto [end, error] = std::from_chars(number.data(), last, value);
+  if (number.empty() || error != std::errc() || end != last || !std::isfinite(value) || value <= 0)
+    return std::nullopt;
+  return Length{value, is_relative};
+}
+
+/// returns the message for a `text` that `parse_length` refuses.
+inline std::string invalid_length_message(std::string_view text) {
+  return "invalid length '" + std::string(text) +
+         "': expected a positive number, or a multiple of the median edge length such as 2.5l";
 }
 
 }  // namespace prominent

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <unistd.h>
@@ -50,16 +51,8 @@ void add_common_options(CLI::App& command, Common_options& options) {
 }
 
 Length parse_length(const std::string& text) {
-  const bool is_relative = !text.empty() && (text.back() == 'l' || text.back() == 'L');
-  const std::string number = is_relative ? text.substr(0, text.size() - 1) : text;
-  double value = 0;
-  const char* last = number.data() + number.size();
-  const auto [end, error] = std::from_chars(number.data(), last, value);
-  if (number.empty() || error != std::errc() || end != last || !std::isfinite(value) || value <= 0)
-    throw Usage_error("invalid length '" + text +
-                      "': expected a positive number, or a multiple of the median " +
-                      "edge length such as 2.5l");
-  return Length{value, is_relative};
+  if (const std::optional<Length> length = prominent::parse_length(text)) return *length;
+  throw Usage_error(invalid_length_message(text));
 }
 
 CLI::Validator length_validator() {
