@@ -99,6 +99,9 @@ void read_off(const std::string& path, Polygon_soup& soup);
 void read_obj(const std::string& path, Polygon_soup& soup);
 void read_stl(const std::string& path, Polygon_soup& soup);
 
+/// throws unless every point of `soup` is finite and every polygon valid (with at least one polygon).
+void validate(const Polygon_soup& soup);
+
 /// reads the file by its extension and validates it: finite coordinates, indices in range, polygons of
 /// at least 3 vertices, at least one polygon. Throws `Mesh_io_error`.
 Polygon_soup read_polygon_soup(const std::string& path);

@@ -32,7 +32,8 @@ const char* non_finite_coordinate(const Point_3& p) {
   return nullptr;
 }
 
-/// throws unless every point of `soup` is finite and every polygon valid.
+}  // namespace
+
 void validate(const Polygon_soup& soup) {
   const std::int64_t base = soup.index_base;
   if (soup.points.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
@@ -67,8 +68,6 @@ void validate(const Polygon_soup& soup) {
     }
   }
 }
-
-}  // namespace
 
 Polygon_soup read_polygon_soup(const std::string& path) {
   Polygon_soup soup;

@@ -70,6 +70,13 @@ struct Read_options {
 Read_report read_mesh(const std::string& path, Mesh& mesh, Vertex_table* attributes = nullptr,
                       const Read_options& options = {});
 
+/// builds `mesh` from arrays as `read_mesh` builds it from a file's points and faces: validated (finite
+/// coordinates, indices in range, at least one triangle), repaired if it is not a valid oriented manifold
+/// mesh (unless `options` forbid it); `name` stands for the file in messages. Throws `Mesh_io_error`.
+Read_report build_mesh(const std::string& name, const std::vector<std::array<double, 3>>& points,
+                       const std::vector<std::array<std::int64_t, 3>>& triangles, Mesh& mesh,
+                       const Read_options& options = {});
+
 /// Options of `write_mesh`.
 struct Write_options {
   std::string refuse_path;  ///< a path (typically the input) that must not be overwritten
