@@ -53,6 +53,14 @@ Command add_compare_command(CLI::App& app);
 Command add_curves_command(CLI::App& app);
 /// registers `prominent enhance`.
 Command add_enhance_command(CLI::App& app);
+/// registers `prominent batch`.
+Command add_batch_command(CLI::App& app);
+
+/// runs the `prominent` command line `arguments` (without the program name) as the executable does:
+/// parses, runs the chosen subcommand, prints errors on stderr; returns the exit code.
+int run_command_line(std::vector<std::string> arguments);
+/// throws `Usage_error` (with CLI11's message) unless `arguments` parse as a `prominent` command line.
+void check_command_line(std::vector<std::string> arguments);
 
 /// adds the subcommand `name` reading the mesh file given as its argument into `input` and writing the
 /// file given by its required `-o,--output` option (described by `output_help`) into `output`.

@@ -3,8 +3,11 @@
 
 #include "common.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #if defined(__linux__) && defined(__GLIBC__)
 #include <unistd.h>
@@ -39,17 +42,30 @@ void request_malloc_tunables(char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  using namespace prominent::cli;
-  request_malloc_tunables(argv);
-  CLI::App app{"prominent: prominent field, relief enhancement and colouring of 3D scans of reliefs"};
+namespace prominent::cli {
+
+namespace {
+
+/// returns the subcommands registered on `app`.
+std::vector<Command> add_commands(CLI::App& app) {
   app.require_subcommand(1, 1);
   app.set_version_flag("--version", "prominent 0.1.0");
-  const std::vector<Command> commands{
-      add_info_command(app),  add_curvature_command(app), add_field_command(app),   add_enhance_command(app),
-      add_color_command(app), add_render_command(app),    add_compare_command(app), add_curves_command(app)};
+  return {add_info_command(app),    add_curvature_command(app), add_field_command(app),
+          add_enhance_command(app), add_color_command(app),     add_render_command(app),
+          add_compare_command(app), add_curves_command(app),    add_batch_command(app)};
+}
+
+constexpr const char* description =
+    "prominent: prominent field, relief enhancement and colouring of 3D scans of reliefs";
+
+}  // namespace
+
+int run_command_line(std::vector<std::string> arguments) {
+  CLI::App app{description, "prominent"};
+  const std::vector<Command> commands = add_commands(app);
+  std::reverse(arguments.begin(), arguments.end());  // CLI11 takes them last first
   try {
-    app.parse(argc, argv);
+    app.parse(arguments);
   } catch (const CLI::ParseError& error) {
     const int code = app.exit(error);  // prints help, the version or the parse error
     return code == 0 ? exit_success : exit_usage_error;
@@ -67,4 +83,22 @@ int main(int argc, char** argv) {
     }
   }
   return exit_usage_error;
+}
+
+void check_command_line(std::vector<std::string> arguments) {
+  CLI::App app{description, "prominent"};
+  const std::vector<Command> commands = add_commands(app);  // they own the options the parse fills
+  std::reverse(arguments.begin(), arguments.end());
+  try {
+    app.parse(arguments);
+  } catch (const CLI::ParseError& error) {
+    throw Usage_error(error.what());
+  }
+}
+
+}  // namespace prominent::cli
+
+int main(int argc, char** argv) {
+  request_malloc_tunables(argv);
+  return prominent::cli::run_command_line(std::vector<std::string>(argv + 1, argv + argc));
 }
