@@ -48,6 +48,9 @@ endif()
 if(PROMINENT_BUILD_BENCHMARKS)
   add_subdirectory(benchmark EXCLUDE_FROM_ALL)
 endif()
+# The Python module `import prominent` (pybind11; built when found, PROMINENT_BUILD_PYTHON), after
+# enable_testing() so that its pytest suite is registered.
+add_subdirectory(python)
 
 # Installation: headers, the libraries, the CLI and a package config for find_package(prominent).
 install(DIRECTORY include/prominent DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libpng-dev libsuitesparse-dev
   ccache
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
 )
 
 missing=()
