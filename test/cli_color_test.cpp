@@ -179,8 +179,8 @@ TEST(CliColor, TheScanNoiseChoosesTheScaleUnlessTheUserDoes) {
   EXPECT_NE(adaptive.err.find("radius"), std::string::npos) << adaptive.err;
   EXPECT_NE(adaptive.err.find("chosen by the scan's noise"), std::string::npos) << adaptive.err;
   EXPECT_NE(adaptive.err.find("(as the scan's noise asks)"), std::string::npos) << adaptive.err;
-  for (const std::string& fixed : {"--rings 2", "--radius 2.5l", "--fixed-scale"}) {
-    const Cli_run run = d.run("color " + noisy + " -o " + out + " " + fixed);
+  for (const char* fixed : {"--rings 2", "--radius 2.5l", "--fixed-scale"}) {
+    const Cli_run run = d.run("color " + noisy + " -o " + out + " " + std::string(fixed));
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_EQ(run.err.find("chosen by the scan's noise"), std::string::npos) << fixed << run.err;
   }
