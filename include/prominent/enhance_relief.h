@@ -23,6 +23,9 @@ template <typename NamedParameters>
 Enhance_settings enhance_settings(const NamedParameters& np) {
   Enhance_settings s;
   s.field = field_settings_from(np);
+  // the enhancement's field keeps the fixed scale unless asked (see `Enhance_settings::field`)
+  if constexpr (!has_parameter<NamedParameters, internal_np::adaptive_scale_t>())
+    s.field.is_scale_adaptive = false;
   // the chain keeps its solver's own iteration limit: `number_of_iterations` is not the enhancement's
   s.field.smooth.maximal_iterations = Field_settings{}.smooth.maximal_iterations;
   internal::override_from(np, internal_np::filter_kind, s.filter_kind);

@@ -155,6 +155,8 @@ void run_enhance(const Enhance_options& options) {
   const Messages& messages = job.messages;
   Enhance_settings settings = options.settings;
   settings.field = resolve_field_settings(options.field, options.common.threads);
+  settings.field.is_scale_adaptive =
+      false;  // the enhancement's field keeps the fixed scale (Enhance_settings)
   if (!options.filter_scale.empty()) settings.filter_scale = parse_length(options.filter_scale);
   if (!options.flow_step.empty()) settings.flow_step = parse_length(options.flow_step);
   if (!options.flow_step_cap.empty()) settings.flow_step_cap = parse_length(options.flow_step_cap);

@@ -103,8 +103,10 @@ struct Enhance_settings {
   /// number of threads of every step, the field chain's included (its own `threads` is not used); 0 lets
   /// TBB choose, 1 runs sequentially. Results do not depend on it.
   int threads = 0;
-  /// the field chain, run on the pre-smoothed copy (its `threads` and `progress` are not used).
-  Field_settings field;
+  /// the field chain, run on the pre-smoothed copy (its `threads` and `progress` are not used), at the
+  /// fixed 2-ring scale: on the pre-smoothed copy the noise-chosen scale (doc/method.md §13) changed the
+  /// four real pairs by -0.01 to +0.15 degrees (benchmark/RESULTS-enhance.md, "Scales from the scan").
+  Field_settings field = fixed_scale_field_settings();
 };
 
 /// Optional inputs of the enhancement, one entry per vertex; an empty vector is an absent input.

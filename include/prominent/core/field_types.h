@@ -241,6 +241,13 @@ struct Field_settings {
   std::function<void(double)> progress;
 };
 
+/// returns the default settings of the chain at the fixed scale (`is_scale_adaptive` false).
+inline Field_settings fixed_scale_field_settings() {
+  Field_settings settings;
+  settings.is_scale_adaptive = false;
+  return settings;
+}
+
 /// What `compute_prominent_field` did.
 struct Prominent_field_result {
   bool is_solved = false;  ///< the field solve succeeded
