@@ -21,6 +21,7 @@ if(PROMINENT_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 include(GNUInstallDirs)
+include(cmake/prominent_sanitizers.cmake)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -47,6 +48,9 @@ if(PROMINENT_BUILD_EXAMPLES OR PROMINENT_BUILD_TESTS)
 endif()
 if(PROMINENT_BUILD_BENCHMARKS)
   add_subdirectory(benchmark EXCLUDE_FROM_ALL)
+endif()
+if(PROMINENT_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
 endif()
 
 # Installation: headers, the libraries, the CLI and a package config for find_package(prominent).

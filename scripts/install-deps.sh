@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package prominent needs to build, test and benchmark.
 # Idempotent: packages already present are left alone; safe to re-run.
+# Usage: scripts/install-deps.sh [--sanitize]
+#   --sanitize: also clang and libFuzzer, for scripts/sanitize.sh and scripts/fuzz.sh (not needed otherwise)
 set -euo pipefail
 
 packages=(
@@ -10,6 +12,9 @@ packages=(
   libcli11-dev nlohmann-json3-dev libpng-dev libsuitesparse-dev
   ccache
 )
+if [ "${1:-}" = "--sanitize" ]; then
+  packages+=(clang libfuzzer-14-dev libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

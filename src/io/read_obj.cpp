@@ -54,7 +54,7 @@ void read_obj(const std::string& path, Polygon_soup& soup) {
         if (!parse_integer(token.substr(0, token.find('/')), index) || index == 0)
           throw error("invalid face index '" + std::string(token) + "'");
         if (index < 0) {
-          if (-index > defined)
+          if (index < -defined)  // not -index > defined: -INT64_MIN overflows
             throw error("relative face index " + std::to_string(index) + " reaches before the first vertex");
           index += defined;  // -1 is the last vertex defined so far
         } else {

@@ -4,7 +4,21 @@
 
 #include "polygon_soup.h"
 
+#include <algorithm>
+
 namespace prominent::io::internal {
+
+namespace {
+
+/// returns the error for a header declaring `declared` `what` where the rest of the file has room for
+/// at most `room`.
+Mesh_io_error truncated_by_size(const std::string& path, const std::string& what, std::size_t declared,
+                                std::size_t room) {
+  return file_error(path, "truncated: the header declares " + std::to_string(declared) + " " + what +
+                              " but the file holds at most " + std::to_string(room));
+}
+
+}  // namespace
 
 void read_off(const std::string& path, Polygon_soup& soup) {
   const File_buffer file(path);
@@ -33,6 +47,12 @@ void read_off(const std::string& path, Polygon_soup& soup) {
     throw file_error(path, "negative vertex or face count in the OFF header");
   const std::size_t vertex_count = static_cast<std::size_t>(counts[0]);
   const std::size_t face_count = static_cast<std::size_t>(counts[1]);
+  // Before anything is allocated: a vertex takes at least 3 (or 4) one-character numbers and their
+  // separators, a face at least its count and a separator.
+  const auto bytes_left = [&] { return static_cast<std::size_t>(file.end() - cursor.position()) + 1; };
+  const std::size_t smallest_vertex = homogeneous ? 8 : 6;
+  if (vertex_count > bytes_left() / smallest_vertex)
+    throw truncated_by_size(path, "vertices", vertex_count, bytes_left() / smallest_vertex);
 
   soup.points.reserve(vertex_count);
   for (std::size_t v = 0; v < vertex_count; ++v) {
@@ -49,8 +69,12 @@ void read_off(const std::string& path, Polygon_soup& soup) {
     cursor.skip_line();
   }
 
-  soup.indices.reserve(3 * face_count);
-  soup.offsets.reserve(face_count + 1);
+  constexpr std::size_t smallest_face = 2, smallest_triangle = 8;  // "0\n", "3 0 1 2\n"
+  if (face_count > bytes_left() / smallest_face)
+    throw truncated_by_size(path, "faces", face_count, bytes_left() / smallest_face);
+  // as many triangles as the file can hold, at most
+  soup.indices.reserve(3 * std::min(face_count, bytes_left() / smallest_triangle));
+  soup.offsets.reserve(std::min(face_count, bytes_left() / smallest_face) + 1);
   for (std::size_t f = 0; f < face_count; ++f) {
     const auto in_face = [&] {
       return "in face " + std::to_string(f) + " of the " + std::to_string(face_count) +

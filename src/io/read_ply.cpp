@@ -240,6 +240,12 @@ Vertex_layout make_vertex_layout(const std::string& path, const Ply_element& ver
   return layout;
 }
 
+/// returns a colour channel stored as `value` (a uchar in binary files, any number in ASCII ones) as a byte.
+std::uint8_t to_channel(double value) {
+  if (!(value > 0)) return 0;  // NaN too
+  return value >= 255 ? 255 : static_cast<std::uint8_t>(value);
+}
+
 /// stores value `value` of property `p` of vertex `v`.
 void store_vertex_value(Polygon_soup& soup, const Vertex_layout& layout, std::size_t p, std::size_t v,
                         double value, double (&xyz)[3]) {
@@ -254,13 +260,13 @@ void store_vertex_value(Polygon_soup& soup, const Vertex_layout& layout, std::si
       xyz[2] = value;
       break;
     case Vertex_target::red:
-      soup.attributes.colors[v][0] = static_cast<std::uint8_t>(value);
+      soup.attributes.colors[v][0] = to_channel(value);
       break;
     case Vertex_target::green:
-      soup.attributes.colors[v][1] = static_cast<std::uint8_t>(value);
+      soup.attributes.colors[v][1] = to_channel(value);
       break;
     case Vertex_target::blue:
-      soup.attributes.colors[v][2] = static_cast<std::uint8_t>(value);
+      soup.attributes.colors[v][2] = to_channel(value);
       break;
     case Vertex_target::column:
       soup.attributes.columns[layout.columns[p]].values[v] = static_cast<float>(value);
@@ -385,6 +391,14 @@ class Binary_scanner {
   void skip_list(const Ply_element& element, std::size_t i, const Ply_property& property) {
     position_ += list_length(element, i, property) * size_of(property.type);
   }
+  /// returns how many instances of `element` whose list `list_property` holds 3 items the rest of the file
+  /// can hold, at most: what is worth reserving for a face element.
+  std::size_t room_for_triangles(const Ply_element& element, const Ply_property& list_property) const {
+    std::size_t size = 0;
+    for (const Ply_property& property : element.properties)
+      size += property.is_list ? size_of(property.count_type) : size_of(property.type);
+    return bytes_left() / (size + 3 * size_of(list_property.type));
+  }
 
  private:
   std::size_t bytes_left() const { return static_cast<std::size_t>(end_ - position_); }
@@ -417,13 +431,14 @@ class Ascii_scanner {
   /// character and a separator), before anything is allocated.
   void begin_element(const Ply_element& element) {
     const std::size_t smallest = 2 * element.properties.size();
-    const std::size_t left = static_cast<std::size_t>(end_ - cursor_.position()) + 1;
+    const std::size_t left = bytes_left();
     if (smallest > 0 && element.count > left / smallest)
       throw file_error(path_, "truncated: the header declares " + std::to_string(element.count) + " " +
                                   element.name + " elements but the file holds at most " +
                                   std::to_string(left / smallest));
   }
-  bool skip_fixed(const Ply_element&) { return false; }
+  /// skips an element without properties (nothing to read, however many instances it declares).
+  bool skip_fixed(const Ply_element& element) { return element.properties.empty(); }
   double value(const Ply_element& element, std::size_t i, const Ply_property&) {
     const std::string_view text = token(element, i);
     double value = 0;
@@ -435,10 +450,16 @@ class Ascii_scanner {
   void skip_value(const Ply_element& element, std::size_t i, const Ply_property& property) {
     value(element, i, property);
   }
-  std::size_t list_length(const Ply_element& element, std::size_t i, const Ply_property&) {
+  std::size_t list_length(const Ply_element& element, std::size_t i, const Ply_property& property) {
     const std::int64_t count = integer(element, i);
     if (count < 0)
       throw file_error(path_, element.name + " " + std::to_string(i) + " has a negative list length");
+    // each item takes at least a character and a separator
+    const std::size_t room = bytes_left() / 2;
+    if (static_cast<std::uint64_t>(count) > room)
+      throw file_error(path_, "truncated: " + element.name + " " + std::to_string(i) + " declares a " +
+                                  property.name + " list of " + std::to_string(count) +
+                                  " items but the file holds at most " + std::to_string(room));
     return static_cast<std::size_t>(count);
   }
   std::int64_t list_item(const Ply_element& element, std::size_t i, const Ply_property&) {
@@ -448,8 +469,13 @@ class Ascii_scanner {
     const std::size_t count = list_length(element, i, property);
     for (std::size_t k = 0; k < count; ++k) value(element, i, property);
   }
+  std::size_t room_for_triangles(const Ply_element&, const Ply_property&) const {
+    return bytes_left() / 8;  // "3 0 1 2\n"
+  }
 
  private:
+  std::size_t bytes_left() const { return static_cast<std::size_t>(end_ - cursor_.position()) + 1; }
+
   /// returns the next token, throwing if the file ends (while reading instance `i` of `element`).
   std::string_view token(const Ply_element& element, std::size_t i) {
     const std::string_view token = cursor_.next_token();
@@ -493,12 +519,11 @@ void read_vertices(const std::string& path, const Ply_element& element, Scanner&
   }
 }
 
-/// reads a face or tristrips element with `in`: the items of the list property `list_property` go to
-/// `add_index`, then `end_list` is called; the other properties are skipped.
+/// reads a face or tristrips element with `in` (after `begin_element`): the items of the list property
+/// `list_property` go to `add_index`, then `end_list` is called; the other properties are skipped.
 template <typename Scanner, typename AddIndex, typename EndList>
 void read_lists(const Ply_element& element, std::size_t list_property, Scanner& in, AddIndex add_index,
                 EndList end_list) {
-  in.begin_element(element);
   for (std::size_t i = 0; i < element.count; ++i) {
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
       const Ply_property& property = element.properties[p];
@@ -541,14 +566,19 @@ void read_body(const std::string& path, const Ply_header& header, Reader& reader
         read_vertices(path, element, reader, soup);
         has_vertices = true;
         break;
-      case Element_kind::face:
-        soup.indices.reserve(soup.indices.size() + 3 * element.count);
-        soup.offsets.reserve(soup.offsets.size() + element.count);
+      case Element_kind::face: {
+        reader.begin_element(element);  // the count is checked against the file before reserving
+        const std::size_t room =
+            std::min(element.count, reader.room_for_triangles(element, element.properties[list_property]));
+        soup.indices.reserve(soup.indices.size() + 3 * room);
+        soup.offsets.reserve(soup.offsets.size() + room);
         read_lists(
             element, list_property, reader, [&](std::int64_t index) { soup.indices.push_back(index); },
             [&] { soup.end_polygon(); });
         break;
+      }
       case Element_kind::tristrips: {
+        reader.begin_element(element);
         Strip_decoder strips(soup);
         const std::size_t before = soup.number_of_polygons();
         read_lists(

@@ -5,6 +5,7 @@
 
 #include "polygon_soup.h"
 
+#include <algorithm>
 #include <numeric>
 
 namespace prominent::io::internal {
@@ -41,29 +42,36 @@ Vertex_corners group_corners(const Polygon_soup& soup) {
   return grouped;
 }
 
+/// Scratch space of `is_single_fan`, reused from one vertex to the next.
+struct Fan_scratch {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> uses;  ///< (neighbour, corner) for both sides
+  std::vector<std::size_t> roots;
+};
+
 /// returns true if `corners` (around one vertex) form one fan: every neighbour is in at most two corners
-/// and the corners chain through shared neighbours. `roots` is scratch space.
-bool is_single_fan(const Corner* corners, std::size_t size, std::vector<std::size_t>& roots) {
+/// and the corners chain through shared neighbours. O(k log k) in the number k of corners: a vertex of a
+/// hostile file can have millions.
+bool is_single_fan(const Corner* corners, std::size_t size, Fan_scratch& scratch) {
+  auto& uses = scratch.uses;
+  uses.clear();
   for (std::size_t a = 0; a < size; ++a) {
-    for (const std::uint32_t neighbour : {corners[a].previous, corners[a].next}) {
-      std::size_t uses = 0;
-      for (std::size_t b = 0; b < size; ++b)
-        uses += (corners[b].previous == neighbour) + (corners[b].next == neighbour);
-      if (uses > 2) return false;  // an edge of more than two polygons
-    }
+    uses.emplace_back(corners[a].previous, std::uint32_t(a));
+    uses.emplace_back(corners[a].next, std::uint32_t(a));
   }
+  std::sort(uses.begin(), uses.end());
+  auto& roots = scratch.roots;
   roots.resize(size);
   std::iota(roots.begin(), roots.end(), std::size_t(0));
   const auto root = [&](std::size_t i) {
-    while (roots[i] != i) i = roots[i];
+    while (roots[i] != i) i = roots[i] = roots[roots[i]];
     return i;
   };
-  for (std::size_t a = 0; a < size; ++a) {
-    for (std::size_t b = a + 1; b < size; ++b) {
-      const Corner &p = corners[a], &q = corners[b];
-      if (p.previous == q.previous || p.previous == q.next || p.next == q.previous || p.next == q.next)
-        roots[root(a)] = root(b);
-    }
+  for (std::size_t first = 0; first < uses.size();) {
+    std::size_t last = first + 1;
+    while (last < uses.size() && uses[last].first == uses[first].first) ++last;
+    if (last - first > 2) return false;  // an edge of more than two polygons
+    if (last - first == 2) roots[root(uses[first].second)] = root(uses[first + 1].second);
+    first = last;
   }
   const std::size_t first = root(0);
   for (std::size_t a = 1; a < size; ++a)
@@ -71,12 +79,19 @@ bool is_single_fan(const Corner* corners, std::size_t size, std::vector<std::siz
   return true;
 }
 
+/// returns true if `values` holds a value twice; sorts it.
+template <typename T>
+bool has_repeated_value(std::vector<T>& values) {
+  std::sort(values.begin(), values.end());
+  return std::adjacent_find(values.begin(), values.end()) != values.end();
+}
+
 }  // namespace
 
 std::size_t count_non_manifold_vertices(const Polygon_soup& soup) {
   const Vertex_corners grouped = group_corners(soup);
   std::vector<Corner> fan;
-  std::vector<std::size_t> roots;
+  Fan_scratch scratch;
   std::size_t count = 0;
   for (std::size_t v = 0; v < soup.points.size(); ++v) {
     // Corners of polygons that repeat v are degenerate, not a sign of non-manifoldness: left out.
@@ -85,7 +100,7 @@ std::size_t count_non_manifold_vertices(const Polygon_soup& soup) {
       const Corner& corner = grouped.corners[c];
       if (corner.previous != v && corner.next != v) fan.push_back(corner);
     }
-    if (!fan.empty() && !is_single_fan(fan.data(), fan.size(), roots)) ++count;
+    if (!fan.empty() && !is_single_fan(fan.data(), fan.size(), scratch)) ++count;
   }
   return count;
 }
@@ -94,22 +109,24 @@ bool is_polygon_mesh(const Polygon_soup& soup) {
   // The conditions of PMP::is_polygon_soup_a_polygon_mesh: polygons of at least 3 distinct vertices, no
   // directed edge twice (so at most two polygons per edge, traversing it in opposite directions), and a
   // single fan of polygons around every vertex.
+  std::vector<std::int64_t> polygon;
   for (std::size_t f = 0; f < soup.number_of_polygons(); ++f) {
     const std::size_t n = soup.polygon_size(f), offset = soup.offsets[f];
     if (n < 3) return false;
-    for (std::size_t a = offset; a < offset + n; ++a)
-      for (std::size_t b = a + 1; b < offset + n; ++b)
-        if (soup.indices[a] == soup.indices[b]) return false;
+    const auto first = soup.indices.begin() + static_cast<std::ptrdiff_t>(offset);
+    polygon.assign(first, first + static_cast<std::ptrdiff_t>(n));
+    if (has_repeated_value(polygon)) return false;
   }
   const Vertex_corners grouped = group_corners(soup);
-  std::vector<std::size_t> roots;
+  Fan_scratch scratch;
+  std::vector<std::uint32_t> nexts;
   for (std::size_t v = 0; v < soup.points.size(); ++v) {
     const Corner* corners = grouped.corners.data() + grouped.start[v];
     const std::size_t size = grouped.start[v + 1] - grouped.start[v];
-    for (std::size_t a = 0; a < size; ++a)
-      for (std::size_t b = a + 1; b < size; ++b)
-        if (corners[a].next == corners[b].next) return false;  // the directed edge v -> next twice
-    if (size > 0 && !is_single_fan(corners, size, roots)) return false;
+    nexts.clear();
+    for (std::size_t a = 0; a < size; ++a) nexts.push_back(corners[a].next);
+    if (has_repeated_value(nexts)) return false;  // the directed edge v -> next twice
+    if (size > 0 && !is_single_fan(corners, size, scratch)) return false;
   }
   return true;
 }

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Builds the test suite and the CLI under sanitizers, in their own build directories, and runs the tests.
+# Usage: scripts/sanitize.sh [address|thread|all] [ctest arguments...]
+#   address (default): clang, AddressSanitizer + LeakSanitizer + UndefinedBehaviorSanitizer, every report
+#            fatal, in build-asan/ (the same configuration scripts/fuzz.sh uses: one build for both);
+#            runs the whole suite.
+#   thread:  clang, ThreadSanitizer, in build-tsan/; runs the whole suite too: every algorithm runs in
+#            parallel (TBB) by default, and the thread-count tests run one thread against two; with
+#            test/tsan.supp (see there why).
+#   all:     both.
+# Environment: JOBS (default 1), BUILD_ROOT (default: the source tree).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+mode="${1:-address}"
+[ $# -gt 0 ] && shift
+jobs="${JOBS:-1}"
+root="${BUILD_ROOT:-$here}"
+
+"$here/scripts/install-deps.sh" --sanitize
+
+build_and_test() {
+  local build="$1" sanitizers="$2" fuzzers="$3"
+  shift 3
+  CC=clang CXX=clang++ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPROMINENT_SANITIZE="$sanitizers" \
+    -DPROMINENT_BUILD_FUZZERS="$fuzzers" -DPROMINENT_BUILD_BENCHMARKS=OFF -DPROMINENT_BUILD_EXAMPLES=OFF
+  nice -n 19 cmake --build "$build" -j "$jobs" --target prominent_tests prominent_cli
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
+}
+
+# Reports are fatal (-fno-sanitize-recover=all at compile time, halt_on_error here), so a test passes only
+# without one. The tests run the CLI as a child process: it inherits these settings.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1:strict_string_checks=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$here/test/tsan.supp"
+# The malloc tunables the CLI re-executes itself with mean nothing to a sanitizer's allocator.
+export GLIBC_TUNABLES=""
+
+case "$mode" in
+  address | all)
+    build_and_test "$root/build-asan" "address,undefined" ON -E downstream_find_package "$@"
+    ;;&
+  thread | all)
+    build_and_test "$root/build-tsan" "thread" OFF -E downstream_find_package "$@"
+    ;;
+  address) ;;
+  *)
+    echo "usage: scripts/sanitize.sh [address|thread|all] [ctest arguments...]" >&2
+    exit 2
+    ;;
+esac
