@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -21,9 +23,13 @@
 #include <random>
 #include <regex>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -640,6 +646,178 @@ TEST(CliEnhance, HelpListsTheOptions) {
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
   const Cli_run top = directory.run("--help");
   EXPECT_NE(top.out.find("enhance"), std::string::npos) << top.out;
+}
+
+}  // namespace
+
+namespace {
+
+/// starts `prominent` with `arguments` in the background (stdout and stderr to /dev/null); returns its pid.
+pid_t start_cli(const std::vector<std::string>& arguments) {
+  std::vector<char*> argv{const_cast<char*>(PROMINENT_CLI_PATH)};
+  for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, PROMINENT_CLI_PATH, &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+/// waits for the child `pid`; returns its exit code, or -signal if a signal ended it.
+int wait_for(pid_t pid) {
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) return -1000;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+/// returns the entries of `directory` that are not hidden (temporaries are: ".NAME.tmp-XXXXXX").
+std::vector<std::string> visible_entries(const Temporary_directory& directory) {
+  std::vector<std::string> names = directory.listing();
+  names.erase(
+      std::remove_if(names.begin(), names.end(), [](const std::string& name) { return name[0] == '.'; }),
+      names.end());
+  return names;
+}
+
+/// A sphere of 10,242 vertices in `directory`/in.ply and what `prominent curvature` writes for it.
+struct Curvature_case {
+  std::string input, reference;
+  std::vector<std::string> arguments(const std::string& output) const {
+    return {"curvature", input, "-o", output, "--threads", "1", "--quiet"};
+  }
+  explicit Curvature_case(const Temporary_directory& directory) : input(directory.file("in.ply")) {
+    prominent::io::write_mesh(
+        input, prominent::test::build_mesh<prominent::io::Mesh>(prominent::test::make_sphere(1, 5)));
+    const std::string output = directory.file("reference.ply");
+    EXPECT_EQ(wait_for(start_cli(arguments(output))), 0);
+    reference = read_file(output);
+    fs::remove(output);
+  }
+};
+
+TEST(CliOutput, KilledAtAnyMomentLeavesThePreviousOrTheCompleteOutputAndTheNextRunNoLitter) {
+  Temporary_directory directory;
+  const Curvature_case run(directory);
+  const std::string output = directory.file("out.ply");
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(wait_for(start_cli(run.arguments(output))), 0);
+  const auto duration = std::chrono::steady_clock::now() - start;
+  ASSERT_EQ(read_file(output), run.reference);  // deterministic: what a complete run writes
+  std::string previous = "a previous output";
+  write_file(output, previous);
+  // SIGKILL at moments spread over a whole run: start-up, reading, computing, writing, renaming
+  constexpr int kills = 12;
+  for (int k = 0; k < kills; ++k) {
+    SCOPED_TRACE("killed after " + std::to_string(k) + "/" + std::to_string(kills - 1) + " of a run");
+    const pid_t pid = start_cli(run.arguments(output));
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(duration * k / (kills - 1));
+    ::kill(pid, SIGKILL);
+    wait_for(pid);
+    const std::string now = read_file(output);
+    EXPECT_TRUE(now == previous || now == run.reference) << now.size() << " bytes";
+    previous = now;  // a run that completed before the signal is the previous output of the next
+    EXPECT_EQ(visible_entries(directory), (std::vector<std::string>{"in.ply", "out.ply"}));
+  }
+  ASSERT_EQ(wait_for(start_cli(run.arguments(output))), 0);
+  EXPECT_EQ(read_file(output), run.reference);
+  EXPECT_EQ(directory.listing(),
+            (std::vector<std::string>{"in.ply", "out.ply"}));  // stale temporaries removed
+}
+
+TEST(CliOutput, TwoRunsWritingTheSameOutputEndWithOneCompleteFile) {
+  Temporary_directory directory;
+  const Curvature_case run(directory);
+  const std::string output = directory.file("out.ply");
+  const pid_t first = start_cli(run.arguments(output)), second = start_cli(run.arguments(output));
+  EXPECT_EQ(wait_for(first), 0);
+  EXPECT_EQ(wait_for(second), 0);
+  EXPECT_EQ(read_file(output), run.reference);
+  EXPECT_EQ(directory.listing(), (std::vector<std::string>{"in.ply", "out.ply"}));
+}
+
+TEST(CliOutput, FullDiskExitsOneWithTheReasonAndNoPartialOutput) {
+  // A real full disk: a 64 KB tmpfs when this user may mount one (root); always, a file-size limit
+  // (`ulimit -f`), on which a write fails as on a full disk (EFBIG; the CLI ignores SIGXFSZ).
+  Temporary_directory directory;
+  const Curvature_case run(directory);  // its output is ~1 MB
+  const std::string disk = directory.file("disk");
+  fs::create_directory(disk);
+  const bool is_mounted =
+      std::system(("mount -t tmpfs -o size=64k prominent_test " + quote(disk) + " 2>/dev/null").c_str()) == 0;
+  struct Case {
+    std::string name, output, prefix, reason;
+  };
+  std::vector<Case> cases{{"ulimit -f", directory.file("out.ply"), "ulimit -f 128; exec ", "File too large"}};
+  if (is_mounted) cases.push_back({"full tmpfs", disk + "/out.ply", "exec ", "No space left on device"});
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    write_file(c.output, "a previous output");
+    const std::string command = c.prefix + quote(PROMINENT_CLI_PATH) + " curvature " + quote(run.input) +
+                                " -o " + quote(c.output) + " --threads 1 --quiet";
+    const Cli_run result = directory.run_program("/bin/sh", "-c " + quote(command));
+    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_EQ(result.err, "prominent: error: " + c.output + ": cannot write: " + c.reason +
+                              " (nothing written: a previous file of this name is unchanged)\n");
+    EXPECT_EQ(read_file(c.output), "a previous output");
+    std::vector<std::string> entries;
+    for (const auto& entry : fs::directory_iterator(fs::path(c.output).parent_path()))
+      entries.push_back(entry.path().filename().string());
+    std::sort(entries.begin(), entries.end());
+    EXPECT_EQ(entries, c.name == "ulimit -f" ? (std::vector<std::string>{"disk", "in.ply", "out.ply"})
+                                             : std::vector<std::string>{"out.ply"});
+  }
+  if (is_mounted) std::system(("umount " + quote(disk)).c_str());
+}
+
+TEST(Cli, RefusesARunEstimatedNotToFitInMemoryWithTheEstimateAndTheWayOut) {
+  Temporary_directory directory;
+  const std::string input = directory.file("sphere.ply"), output = directory.file("out.ply");
+  prominent::io::write_mesh(
+      input, prominent::test::build_mesh<prominent::io::Mesh>(prominent::test::make_sphere(1, 3)));
+  const Cli_run small = directory.run("field " + quote(input) + " -o " + quote(output) + " --max-memory 1M");
+  EXPECT_EQ(small.exit_code, 1);
+  EXPECT_EQ(small.err.rfind("prominent: error: " + input +
+                                ": not started: `prominent field` on 642 vertices needs "
+                                "about 33.",
+                            0),
+            0u)
+      << small.err;  // 1.1 x (30 MB + 642 x 1350 B)
+  EXPECT_NE(small.err.find("but the limit is 1 MB (--max-memory); decimate the mesh to at most 0 vertices"),
+            std::string::npos)
+      << small.err;
+  EXPECT_FALSE(fs::exists(output));
+  EXPECT_EQ(
+      directory.run("field " + quote(input) + " -o " + quote(output) + " --max-memory 0 --quiet").exit_code,
+      0);
+  EXPECT_EQ(
+      directory.run("field " + quote(input) + " -o " + quote(output) + " --max-memory 1G --quiet").exit_code,
+      0);
+  const Cli_run wrong = directory.run("field " + quote(input) + " -o " + quote(output) + " --max-memory 12Q");
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_NE(wrong.err.find("invalid memory size '12Q'"), std::string::npos) << wrong.err;
+
+  // 10^9 vertices declared, in a sparse file that could hold them: refused against the memory available
+  // now, before anything is read
+  const std::string huge = directory.file("huge.ply");
+  write_file(
+      huge,
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n");
+  fs::resize_file(huge, 12'000'000'300);
+  const Cli_run refused = directory.run("enhance " + quote(huge) + " -o " + quote(directory.file("out.off")));
+  fs::remove(huge);
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("not started: `prominent enhance` on 1000000000 vertices needs about"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_TRUE(refused.err.find("(MemAvailable)") != std::string::npos ||
+              refused.err.find("(the cgroup's memory limit)") != std::string::npos)
+      << refused.err;
 }
 
 }  // namespace

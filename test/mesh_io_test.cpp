@@ -6,6 +6,8 @@
 #include <prominent/io/mesh_io.h>
 #include <prominent/io/mesh_report.h>
 
+#include "io/atomic_file.h"
+
 #include "support/test_files.h"
 #include "support/test_meshes.h"
 
@@ -18,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +28,10 @@
 #include <limits>
 #include <random>
 #include <sstream>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -351,6 +358,34 @@ TEST(MeshIo, MalformedFilesFailWithOneLineNamingFileAndProblem) {
        "property double y\nproperty double z\nend_header\n" +
            std::string(48, '\0'),
        "truncated"},  // 768614336404564651 x 24 bytes wraps around 2^64 to 8
+      // the other readers and limits (issue 16): counts, list lengths and index widths
+      {"huge.off", "OFF\n2147483647 1 0\n0 0 0\n",
+       "truncated: the header declares 2147483647 vertices but the file holds at most 1"},
+      {"huge_faces.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "truncated: the header declares 1000000000 faces but the file holds at most 4"},
+      {"wide.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99999999999999999999\n",
+       "invalid index '99999999999999999999' in face 0"},
+      {"minimum.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -9223372036854775808\n",
+       "relative face index -9223372036854775808 reaches before the first vertex"},
+      {"long_list.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3000000000000 0 1 2\n",
+       "truncated: face 0 declares a vertex_indices list of 3000000000000 items but the file holds at most "
+       "3"},
+      {"long_list_binary.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n" +
+           std::string(36, '\0') + "\xff\xff\xff\xff" + std::string(12, '\0'),
+       "truncated: the header declares 1 face elements but the file ends in face 0"},
+      {"huge_strips.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+       "element tristrips 4000000000\nproperty list int int vertex_indices\nend_header\n"
+       "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "the header declares 4000000000 tristrips elements but the file holds at most 4"},
+      {"wide_index.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 4294967295\n",
+       "face 0 refers to vertex 4294967295 but there are only 3 vertices"},
+      {"wider_index.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 99999999999999999999\n",
+       "invalid integer '99999999999999999999' in face 0"},
+      {"count.stl", std::string(80, '\0') + "\xff\xff\xff\xff" + std::string(50, '\0'),
+       "truncated or malformed binary STL: size does not match its triangle count"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -364,6 +399,48 @@ TEST(MeshIo, MalformedFilesFailWithOneLineNamingFileAndProblem) {
   }
   const std::string missing = directory.file("missing.off");
   EXPECT_NE(read_error(missing).find(missing + ": cannot open: No such file"), std::string::npos);
+}
+
+TEST(MeshIo, AsciiPlyColoursOutOfRangeAreClampedAndEmptyElementsSkipped) {
+  // A uchar written as any number in an ASCII file: clamped to [0, 255] (converting it unclamped is
+  // undefined behaviour, found by UBSan). An element without properties declaring 10^18 instances has
+  // nothing to read: skipped at once.
+  Temporary_directory directory;
+  const std::string path = directory.file("colours.ply");
+  write_file(
+      path,
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nelement nothing 1000000000000000000\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0 300 -5 1e300\n1 0 0 nan 12.7 255\n0 1 0 0 128 -1e300\n3 0 1 2\n");
+  Mesh mesh;
+  Vertex_table table;
+  prominent::io::read_mesh(path, mesh, &table);
+  EXPECT_EQ(mesh.number_of_faces(), 1u);
+  EXPECT_EQ(table.colors,
+            (std::vector<std::array<std::uint8_t, 3>>{{255, 0, 255}, {0, 12, 255}, {0, 128, 0}}));
+}
+
+TEST(MeshIo, VertexOfVeryHighDegreeIsReadWithoutQuadraticCost) {
+  // A disk of 200,000 triangles around one vertex: the fan test was quadratic in the degree (4e10
+  // comparisons here, hours); it sorts now. The disk is a valid mesh, read as it is.
+  constexpr std::size_t rim = 200000;
+  std::string off = "OFF\n" + std::to_string(rim + 1) + " " + std::to_string(rim) + " 0\n0 0 0\n";
+  for (std::size_t k = 0; k < rim; ++k) {
+    const double angle = 2 * M_PI * double(k) / double(rim);
+    off += std::to_string(std::cos(angle)) + " " + std::to_string(std::sin(angle)) + " 0\n";
+  }
+  for (std::size_t k = 0; k < rim; ++k)
+    off += "3 0 " + std::to_string(1 + k) + " " + std::to_string(1 + (k + 1) % rim) + "\n";
+  Temporary_directory directory;
+  const std::string path = directory.file("fan.off");
+  write_file(path, off);
+  Mesh mesh;
+  const Read_report report = prominent::io::read_mesh(path, mesh);
+  EXPECT_FALSE(report.repaired);
+  EXPECT_EQ(mesh.number_of_vertices(), rim + 1);
+  EXPECT_EQ(mesh.number_of_faces(), rim);
+  EXPECT_EQ(mesh.degree(Mesh::Vertex_index(0)), rim);
 }
 
 TEST(MeshIo, WritesAtomicallyAndRefusesTheInput) {
@@ -389,6 +466,109 @@ TEST(MeshIo, WritesAtomicallyAndRefusesTheInput) {
   EXPECT_EQ(directory.listing(), (std::vector<std::string>{"input.ply", "link.ply"}));
   prominent::io::write_mesh(directory.file("out.ply"), mesh, {}, options);
   EXPECT_TRUE(fs::exists(directory.file("out.ply")));
+}
+
+/// returns the names in `directory` that are temporaries of `name` (".NAME.tmp-XXXXXX").
+std::vector<std::string> temporaries_of(const Temporary_directory& directory, const std::string& name) {
+  std::vector<std::string> found;
+  for (const std::string& entry : directory.listing())
+    if (entry.rfind("." + name + ".tmp-", 0) == 0) found.push_back(entry);
+  return found;
+}
+
+/// waits for the child `pid`; returns its exit code, or -signal if a signal ended it.
+int wait_for(pid_t pid) {
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) return -1000;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+TEST(AtomicFile, KilledWriterLeavesThePreviousFileAndTheNextWriteRemovesItsTemporary) {
+  Temporary_directory directory;
+  const std::string path = directory.file("out.ply");
+  write_file(path, "previous");
+  const pid_t writer = ::fork();
+  ASSERT_GE(writer, 0);
+  if (writer == 0) {  // dies by SIGKILL in the middle of its write
+    prominent::io::Atomic_file file(path);
+    file.write(std::string(1 << 16, 'x'));
+    std::fflush(file.stream());
+    ::raise(SIGKILL);
+    ::_exit(1);
+  }
+  EXPECT_EQ(wait_for(writer), -SIGKILL);
+  EXPECT_EQ(read_file(path), "previous");
+  ASSERT_EQ(temporaries_of(directory, "out.ply").size(), 1u);  // hidden, and its writer is dead
+  EXPECT_EQ(fs::file_size(directory.file(temporaries_of(directory, "out.ply")[0])), 1u << 16);
+
+  const Mesh mesh = make_sphere_mesh(1);
+  prominent::io::write_mesh(path, mesh);
+  EXPECT_EQ(directory.listing(), std::vector<std::string>{"out.ply"});
+  Mesh read;
+  prominent::io::read_mesh(path, read);
+  EXPECT_EQ(read.number_of_vertices(), mesh.number_of_vertices());
+}
+
+TEST(AtomicFile, ConcurrentWritersEndWithOneCompleteFileAndLeaveEachOthersTemporaryAlone) {
+  Temporary_directory directory;
+  const std::string path = directory.file("out.ply");
+  int ready[2], go[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  ASSERT_EQ(::pipe(go), 0);
+  const pid_t writer = ::fork();
+  ASSERT_GE(writer, 0);
+  if (writer == 0) {  // writes, waits while the parent writes the same file, then commits
+    prominent::io::Atomic_file file(path);
+    file.write(std::string("the child's complete file"));
+    char byte = 1;
+    if (::write(ready[1], &byte, 1) != 1 || ::read(go[0], &byte, 1) != 1) ::_exit(3);
+    try {
+      file.commit();
+    } catch (const Mesh_io_error&) {
+      ::_exit(2);  // its temporary was removed under it
+    }
+    ::_exit(0);
+  }
+  char byte = 0;
+  ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+  const Mesh mesh = make_sphere_mesh(1);
+  prominent::io::write_mesh(path, mesh);  // its clean-up must leave the living writer's temporary alone
+  EXPECT_EQ(temporaries_of(directory, "out.ply").size(), 1u);
+  Mesh read;
+  prominent::io::read_mesh(path, read);
+  EXPECT_EQ(read.number_of_vertices(), mesh.number_of_vertices());
+  ASSERT_EQ(::write(go[1], &byte, 1), 1);
+  EXPECT_EQ(wait_for(writer), 0);
+  EXPECT_EQ(read_file(path), "the child's complete file");  // the last rename wins, complete
+  EXPECT_EQ(directory.listing(), std::vector<std::string>{"out.ply"});
+  for (int descriptor : {ready[0], ready[1], go[0], go[1]}) ::close(descriptor);
+}
+
+TEST(AtomicFile, FullDiskGivesItsReasonAndLeavesThePreviousFileAndNoTemporary) {
+  // A full disk simulated by a file-size limit (RLIMIT_FSIZE, as `ulimit -f`) in a child process: the
+  // write fails with EFBIG as it would with ENOSPC. (A real full tmpfs: the CLI test of the same name.)
+  Temporary_directory directory;
+  const std::string path = directory.file("out.ply");
+  write_file(path, "previous");
+  const Mesh mesh = make_sphere_mesh(3);  // a PLY of about 20 KB
+  const pid_t writer = ::fork();
+  ASSERT_GE(writer, 0);
+  if (writer == 0) {
+    const rlimit limit{4096, 4096};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    std::signal(SIGXFSZ, SIG_IGN);
+    try {
+      prominent::io::write_mesh(path, mesh);
+    } catch (const Mesh_io_error& error) {
+      const std::string message = error.what();
+      const bool is_clear = message.rfind(path + ": cannot write: File too large (nothing written", 0) == 0;
+      ::_exit(is_clear ? 0 : 1);
+    }
+    ::_exit(2);
+  }
+  EXPECT_EQ(wait_for(writer), 0);
+  EXPECT_EQ(read_file(path), "previous");
+  EXPECT_EQ(directory.listing(), std::vector<std::string>{"out.ply"});
 }
 
 TEST(MeshReport, CountsWhatIsWrongOnSoupAndMesh) {

@@ -9,8 +9,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include <unistd.h>
@@ -43,10 +46,171 @@ CLI::Option* add_length_option(CLI::App& command, const std::string& name, std::
 }
 
 void add_common_options(CLI::App& command, Common_options& options) {
+  options.command = command.get_name();
   command.add_option("--threads", options.threads, "number of threads (0: all available)")
       ->check(CLI::Range(0, 4096))
       ->default_val(0);
   command.add_flag("--quiet,-q", options.is_quiet, "print nothing on stderr but errors");
+  command
+      .add_option("--max-memory", options.max_memory,
+                  "refuse to start when the run is estimated to need more memory than SIZE (e.g. 8G; "
+                  "default: what is available now, MemAvailable or the cgroup limit; 0: no check)")
+      ->type_name("SIZE")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            try {
+              parse_memory_size(text);
+              return {};
+            } catch (const Usage_error& error) {
+              return error.what();
+            }
+          },
+          "SIZE", "memory size"));
+}
+
+std::uint64_t parse_memory_size(const std::string& text) {
+  double value = 0;
+  const char* first = text.data();
+  const char* last = first + text.size();
+  const auto [end, error] = std::from_chars(first, last, value);
+  std::string unit(end, last);
+  std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return std::toupper(c); });
+  if (unit.size() > 1 && unit.back() == 'B') unit.pop_back();
+  if (unit.size() > 1 && unit.back() == 'I') unit.pop_back();
+  const std::string units = "KMGT";
+  const std::size_t unit_index = unit.size() == 1 ? units.find(unit) : std::string::npos;
+  const bool is_unit_valid = unit.empty() || unit_index != std::string::npos;
+  const double power = unit.empty() ? 0 : double(unit_index + 1);
+  constexpr double largest = double(1ull << 62);  // 4 EiB
+  const double bytes = is_unit_valid ? value * std::pow(1024., power) : 0;
+  if (error != std::errc() || end == first || !is_unit_valid || !std::isfinite(value) || value < 0 ||
+      bytes > largest)
+    throw Usage_error("invalid memory size '" + text +
+                      "': expected bytes or a number with K, M, G or T, such as 8G");
+  return static_cast<std::uint64_t>(bytes);
+}
+
+std::string memory_text(double bytes) {
+  const char* units[] = {"B", "KB", "MB", "GB", "TB"};
+  int unit = 0;
+  while (bytes >= 1024 && unit < 4) {
+    bytes /= 1024;
+    ++unit;
+  }
+  return text(bytes, " ", units[unit]);
+}
+
+namespace {
+
+/// returns the value (in bytes) of the line `key` of a /proc/meminfo-like file giving kB, or 0.
+std::uint64_t read_meminfo_bytes(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  std::string name;
+  std::uint64_t value = 0;
+  while (in >> name >> value) {
+    if (name == key) return value * 1024;
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return 0;
+}
+
+/// returns the number in the file at `path` ("max" or anything unreadable: 0).
+std::uint64_t read_number(const std::string& path) {
+  std::ifstream in(path);
+  std::uint64_t value = 0;
+  return in >> value ? value : 0;
+}
+
+/// returns the value of `key` in a cgroup memory.stat file, in bytes, or 0.
+std::uint64_t read_stat(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  std::string name;
+  std::uint64_t value = 0;
+  while (in >> name >> value)
+    if (name == key) return value;
+  return 0;
+}
+
+/// returns what the cgroup's memory limit leaves this process's cgroup, or 0 if there is no limit.
+std::uint64_t cgroup_memory_left() {
+  // cgroup v2 (the unified hierarchy, as seen from inside the process's namespace), then v1
+  struct Files {
+    const char *limit, *usage, *stat, *inactive;
+  };
+  const Files versions[] = {
+      {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory.current", "/sys/fs/cgroup/memory.stat",
+       "inactive_file"},
+      {"/sys/fs/cgroup/memory/memory.limit_in_bytes", "/sys/fs/cgroup/memory/memory.usage_in_bytes",
+       "/sys/fs/cgroup/memory/memory.stat", "total_inactive_file"}};
+  constexpr std::uint64_t unlimited = 1ull << 60;  // v1 writes "no limit" as a huge page-aligned number
+  for (const Files& files : versions) {
+    const std::uint64_t limit = read_number(files.limit);
+    if (limit == 0 || limit >= unlimited) continue;
+    const std::uint64_t usage = read_number(files.usage);
+    const std::uint64_t reclaimable = std::min(usage, read_stat(files.stat, files.inactive));
+    const std::uint64_t used = usage - reclaimable;
+    return limit > used ? limit - used : 1;
+  }
+  return 0;
+}
+
+/// returns the resident memory of this process in bytes, or 0.
+std::uint64_t resident_memory() {
+  std::ifstream in("/proc/self/statm");
+  std::uint64_t size = 0, resident = 0;
+  if (!(in >> size >> resident)) return 0;
+  return resident * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+}
+
+/// Peak memory of a command at default options: `fixed` + `per_vertex` bytes times the vertex count,
+/// fitted to the peak RSS (GNU time) at 1M and 4M vertices, benchmark/RESULTS.md "Memory" (issue 16).
+struct Memory_figure {
+  const char* command;
+  double fixed, per_vertex;
+};
+constexpr Memory_figure memory_figures[] = {
+    {"curvature", 30e6, 520}, {"field", 30e6, 1350},    {"color", 30e6, 1360},   {"curves", 30e6, 1360},
+    {"render", 100e6, 1000},  {"compare", 100e6, 1400}, {"enhance", 30e6, 2000},
+};
+/// the estimate is raised by this fraction: peak RSS varies from run to run and with the mesh
+constexpr double memory_margin = 0.1;
+
+}  // namespace
+
+Memory_limit available_memory() {
+  Memory_limit limit;
+  const std::uint64_t available = read_meminfo_bytes("/proc/meminfo", "MemAvailable:");
+  const std::uint64_t cgroup = cgroup_memory_left();
+  if (available == 0 && cgroup == 0) return limit;
+  const bool is_cgroup = cgroup != 0 && (available == 0 || cgroup < available);
+  limit.bytes = (is_cgroup ? cgroup : available) + resident_memory();
+  limit.source = is_cgroup ? "the cgroup's memory limit" : "MemAvailable";
+  return limit;
+}
+
+double estimate_memory(const std::string& command, std::size_t vertices) {
+  for (const Memory_figure& figure : memory_figures)
+    if (command == figure.command)
+      return (1 + memory_margin) * (figure.fixed + figure.per_vertex * static_cast<double>(vertices));
+  return 0;
+}
+
+void check_memory(const std::string& input, const std::string& command, std::size_t vertices,
+                  const Memory_limit& limit) {
+  const double needed = estimate_memory(command, vertices);
+  if (limit.bytes == 0 || needed <= static_cast<double>(limit.bytes)) return;
+  // the largest mesh that fits, by the same estimate
+  std::size_t fitting = 0;
+  for (const Memory_figure& figure : memory_figures)
+    if (command == figure.command)
+      fitting = static_cast<std::size_t>(std::max(
+          0., (static_cast<double>(limit.bytes) / (1 + memory_margin) - figure.fixed) / figure.per_vertex));
+  throw std::runtime_error(input + ": not started: `prominent " + command + "` on " +
+                           std::to_string(vertices) + " vertices needs about " + memory_text(needed) +
+                           " of memory, but the limit is " + memory_text(double(limit.bytes)) + " (" +
+                           limit.source + "); decimate the mesh to at most " + std::to_string(fitting) +
+                           " vertices, free memory or use a larger machine, or set the limit with "
+                           "--max-memory SIZE (0: no check)");
 }
 
 Length parse_length(const std::string& text) {
@@ -173,11 +337,29 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 Mesh_job::Mesh_job(const std::string& input, const std::string& output,
                    const std::vector<std::string>& extensions, const Common_options& common)
-    : input(input), output(output), messages(common.is_quiet), thread_limit_(common.threads) {
+    : input(input),
+      output(output),
+      messages(common.is_quiet),
+      common_(common),
+      thread_limit_(common.threads) {
   check_output_path(output, input, extensions);
+  // Past a file-size limit (ulimit -f), a write fails with EFBIG and gets its message, instead of the
+  // signal killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 Loaded_mesh Mesh_job::load() {
+  // Before reading: the reading itself takes a good part of the peak.
+  if (common_.max_memory != "0") {
+    Memory_limit limit;
+    if (common_.max_memory.empty()) {
+      limit = available_memory();
+    } else {
+      limit.bytes = parse_memory_size(common_.max_memory);
+      limit.source = "--max-memory";
+    }
+    check_memory(input, common_.command, io::declared_vertex_count(input), limit);
+  }
   const Stopwatch clock;
   Loaded_mesh loaded = load_mesh(input, messages);
   read_seconds_ = clock.seconds();

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <sstream>
@@ -78,12 +79,38 @@ Command add_mesh_command(CLI::App& app, const std::string& name, const std::stri
 
 /// Options every mesh-processing subcommand takes.
 struct Common_options {
-  int threads = 0;  ///< 0: TBB's choice
+  std::string command;  ///< the subcommand's name, which the memory estimate depends on
+  int threads = 0;      ///< 0: TBB's choice
   bool is_quiet = false;
+  std::string max_memory;  ///< `--max-memory`: empty for the memory available now, "0" for no check
 };
 
-/// adds `--threads` and `--quiet` to `command`.
+/// adds `--threads`, `--quiet` and `--max-memory` to `command`.
 void add_common_options(CLI::App& command, Common_options& options);
+
+/// parses a memory size: bytes, or a number with a suffix K, M, G or T (powers of 1024; "GB", "GiB" too);
+/// throws `Usage_error` otherwise.
+std::uint64_t parse_memory_size(const std::string& text);
+/// returns `bytes` as "1.4 GB" (powers of 1024).
+std::string memory_text(double bytes);
+
+/// The memory a run may use, and where that figure comes from.
+struct Memory_limit {
+  std::uint64_t bytes = 0;  ///< 0: unknown (no check)
+  std::string source;       ///< "MemAvailable", "the cgroup limit", "--max-memory"
+};
+/// returns the memory this process may still grow to: what it uses now plus the least of MemAvailable
+/// (/proc/meminfo) and what its cgroup's limit leaves (v2 or v1; reclaimable page cache not counted as
+/// used); unknown where neither can be read.
+Memory_limit available_memory();
+/// returns the estimated peak memory (bytes) of `prominent command` on a mesh of `vertices` vertices,
+/// from the per-vertex figures measured at default options (benchmark/RESULTS.md, "Memory"); 0 for a
+/// command without a figure.
+double estimate_memory(const std::string& command, std::size_t vertices);
+/// throws `std::runtime_error` (naming `input`, with the estimate, the limit and the ways out) if
+/// `prominent command` on `vertices` vertices is estimated to need more than `limit`.
+void check_memory(const std::string& input, const std::string& command, std::size_t vertices,
+                  const Memory_limit& limit);
 
 /// returns a CLI11 validator accepting a positive length: a number, or a multiple of l as `2.5l`.
 CLI::Validator length_validator();
@@ -187,7 +214,8 @@ class Mesh_job {
   Mesh_job(const std::string& input, const std::string& output, const std::vector<std::string>& extensions,
            const Common_options& common);
 
-  /// reads the input with `load_mesh`, remembering how long it took.
+  /// reads the input with `load_mesh`, remembering how long it took; first refuses, with `check_memory`,
+  /// a mesh whose declared size would not fit in memory.
   Loaded_mesh load();
   /// prints "timings: read ... s, <stage> ... s, ..., write ... s" with the reading time of `load`.
   void print_timings(const std::vector<std::pair<std::string, double>>& stages, double write_seconds) const;
@@ -199,6 +227,7 @@ class Mesh_job {
   const Messages messages;
 
  private:
+  const Common_options& common_;
   Thread_limit thread_limit_;
   double read_seconds_ = 0;
 };

@@ -3,6 +3,8 @@
 
 #include "curve_lines.h"
 
+#include "io/atomic_file.h"
+
 #include <CGAL/property_map.h>
 
 #include <algorithm>
@@ -24,20 +26,9 @@ constexpr double hidden_tolerance_pixels = 2.5;
 
 /// writes `text` to `path` atomically.
 void write_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp-prominent";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw std::runtime_error(path + ": write failed");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
-  }
+  io::Atomic_file file(path);
+  file.write(text);
+  file.commit();
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -70,6 +71,63 @@ void validate(const Polygon_soup& soup) {
 
 }  // namespace
 
+namespace {
+
+/// returns the vertex count of a PLY header ("element vertex N"), 0 if none.
+std::size_t ply_vertex_count(const File_buffer& file) {
+  Text_cursor cursor(file.begin(), file.end());
+  if (cursor.next_token_on_line() != "ply") return 0;
+  while (!cursor.at_end()) {
+    cursor.skip_line();
+    const std::string_view keyword = cursor.next_token_on_line();
+    if (keyword == "end_header") break;
+    std::int64_t count = 0;
+    if (keyword == "element" && cursor.next_token_on_line() == "vertex" &&
+        parse_integer(cursor.next_token_on_line(), count) && count > 0)
+      return static_cast<std::size_t>(count);
+  }
+  return 0;
+}
+
+/// returns the vertex count of an OFF header, 0 if it has none.
+std::size_t off_vertex_count(const File_buffer& file) {
+  Text_cursor cursor(file.begin(), file.end(), '#');
+  cursor.next_token();  // the keyword
+  std::int64_t count = 0;
+  return parse_integer(cursor.next_token(), count) && count > 0 ? static_cast<std::size_t>(count) : 0;
+}
+
+/// returns the number of lines starting with "v " or "v\t" (OBJ vertices).
+std::size_t obj_vertex_count(const File_buffer& file) {
+  std::size_t count = 0;
+  for (const char* line = file.begin(); line < file.end();) {
+    while (line < file.end() && (*line == ' ' || *line == '\t')) ++line;
+    if (file.end() - line > 1 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t')) ++count;
+    const void* newline = std::memchr(line, '\n', static_cast<std::size_t>(file.end() - line));
+    line = newline ? static_cast<const char*>(newline) + 1 : file.end();
+  }
+  return count;
+}
+
+/// returns half the triangle count of an STL file (binary: its header; ASCII: its `endfacet`s).
+std::size_t stl_vertex_count(const File_buffer& file) {
+  constexpr std::size_t binary_header_size = 84, binary_triangle_size = 50;
+  if (file.size() >= binary_header_size) {
+    std::uint32_t triangles = 0;
+    std::memcpy(&triangles, file.begin() + 80, sizeof(triangles));
+    if (file.size() == binary_header_size + binary_triangle_size * std::size_t(triangles))
+      return triangles / 2;
+  }
+  const std::string_view text(file.begin(), file.size());
+  std::size_t facets = 0;
+  for (std::size_t at = text.find("endfacet"); at != std::string_view::npos;
+       at = text.find("endfacet", at + 8))
+    ++facets;
+  return facets / 2;
+}
+
+}  // namespace
+
 Polygon_soup read_polygon_soup(const std::string& path) {
   Polygon_soup soup;
   soup.path = path;
@@ -92,3 +150,27 @@ Polygon_soup read_polygon_soup(const std::string& path) {
 }
 
 }  // namespace prominent::io::internal
+
+namespace prominent::io {
+
+std::size_t declared_vertex_count(const std::string& path) {
+  // A count the file cannot hold (three one-byte coordinates per vertex at the least) is not an answer:
+  // the reader refuses such a file with its own message.
+  constexpr std::size_t smallest_vertex = 3;
+  try {
+    const internal::File_buffer file(path);
+    const std::string extension = internal::extension_of(path);
+    const auto if_possible = [&](std::size_t count) {
+      return count <= file.size() / smallest_vertex ? count : 0;
+    };
+    if (extension == ".ply") return if_possible(internal::ply_vertex_count(file));
+    if (extension == ".off") return if_possible(internal::off_vertex_count(file));
+    if (extension == ".obj") return internal::obj_vertex_count(file);
+    if (extension == ".stl") return internal::stl_vertex_count(file);
+  } catch (const Mesh_io_error&) {
+    // unreadable: the reader will say why
+  }
+  return 0;
+}
+
+}  // namespace prominent::io

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-// Mesh output: binary little-endian PLY with named float vertex properties, OFF, OBJ and binary STL.
-// Every file is written to a temporary file in the target directory and renamed over the target only
-// once complete, so a failure never leaves a partial output behind.
+// Mesh output: binary little-endian PLY with named float vertex properties, OFF, OBJ and binary STL,
+// and the atomic file every output of the library and the CLI is written through (atomic_file.h).
 
+#include "atomic_file.h"
 #include "polygon_soup.h"
 
 #include <algorithm>
@@ -16,68 +16,136 @@
 #include <limits>
 #include <memory>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace prominent::io {
 
-namespace {
-
 using internal::file_error;
 
-/// A temporary file next to the target, renamed onto it by `commit` and removed otherwise.
-class Atomic_file {
- public:
-  explicit Atomic_file(const std::string& path) : path_(path), temporary_(path + ".tmp-XXXXXX") {
+std::string temporary_prefix(const std::string& path) {
+  const std::filesystem::path target(path);
+  return (target.parent_path() / ("." + target.filename().string() + ".tmp-")).string();
+}
+
+namespace {
+
+constexpr std::size_t temporary_suffix_length = 6;  // mkstemp's XXXXXX
+constexpr std::size_t stream_buffer_size = 1 << 20;
+constexpr int create_attempts = 8;  // each lost only to a concurrent clean-up between mkstemp and flock
+
+/// returns true if `descriptor` is the file named `path` (not removed or replaced since it was opened).
+bool is_named(int descriptor, const std::string& path) {
+  struct stat opened {
+  }, named{};
+  return ::fstat(descriptor, &opened) == 0 && ::lstat(path.c_str(), &named) == 0 && S_ISREG(named.st_mode) &&
+         opened.st_dev == named.st_dev && opened.st_ino == named.st_ino;
+}
+
+/// syncs the directory of `path`, so that a rename in it survives a power cut (best effort: some file
+/// systems cannot sync a directory).
+void sync_directory_of(const std::string& path) {
+  std::string directory = std::filesystem::path(path).parent_path().string();
+  if (directory.empty()) directory = ".";
+  const int descriptor = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (descriptor < 0) return;
+  ::fsync(descriptor);
+  ::close(descriptor);
+}
+
+}  // namespace
+
+std::size_t remove_stale_temporaries(const std::string& path) {
+  const std::filesystem::path prefix(temporary_prefix(path));
+  const std::string name_prefix = prefix.filename().string();
+  const std::filesystem::path directory = prefix.parent_path().empty() ? "." : prefix.parent_path();
+  std::size_t removed = 0;
+  std::error_code error;
+  for (std::filesystem::directory_iterator entry(directory, error), end; !error && entry != end;
+       entry.increment(error)) {
+    const std::string name = entry->path().filename().string();
+    if (name.size() != name_prefix.size() + temporary_suffix_length || name.rfind(name_prefix, 0) != 0)
+      continue;
+    const std::string candidate = entry->path().string();
+    const int descriptor = ::open(candidate.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+    if (descriptor < 0) continue;
+    // A living writer holds its lock until it has renamed or removed its temporary.
+    if (::flock(descriptor, LOCK_EX | LOCK_NB) == 0 && is_named(descriptor, candidate) &&
+        ::unlink(candidate.c_str()) == 0)
+      ++removed;
+    ::close(descriptor);
+  }
+  return removed;
+}
+
+Atomic_file::Atomic_file(const std::string& path) : path_(path) {
+  remove_stale_temporaries(path);
+  for (int attempt = 0; attempt < create_attempts && descriptor_ < 0; ++attempt) {
+    temporary_ = temporary_prefix(path) + std::string(temporary_suffix_length, 'X');
     const int descriptor = ::mkstemp(temporary_.data());
     if (descriptor < 0)
       throw file_error(path, std::string("cannot create a file here: ") + std::strerror(errno));
-    // mkstemp creates the file private (0600); give it the permissions a new file would get.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::fchmod(descriptor, 0666 & ~mask);
-    stream_ = ::fdopen(descriptor, "wb");
-    if (!stream_) {
-      ::close(descriptor);
-      discard();
-      throw file_error(path, "cannot write: " + std::string(std::strerror(errno)));
+    if (::flock(descriptor, LOCK_EX) == 0 && is_named(descriptor, temporary_)) {
+      descriptor_ = descriptor;
+    } else {
+      ::close(descriptor);  // removed by another run's clean-up before we locked it: take another name
     }
-    std::setvbuf(stream_, nullptr, _IOFBF, buffer_size);
   }
-  ~Atomic_file() {
-    if (stream_) std::fclose(stream_);
-    if (!committed_) discard();
+  if (descriptor_ < 0) throw file_error(path, "cannot create a temporary file here");
+  // mkstemp creates the file private (0600); give it the permissions a new file would get.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(descriptor_, 0666 & ~mask);
+  // The stream gets its own descriptor: closing it keeps the lock, held by `descriptor_` until the end.
+  const int stream_descriptor = ::dup(descriptor_);
+  stream_ = stream_descriptor < 0 ? nullptr : ::fdopen(stream_descriptor, "wb");
+  if (!stream_) {
+    const int error = errno;
+    if (stream_descriptor >= 0) ::close(stream_descriptor);
+    discard();
+    fail(error);
   }
-  Atomic_file(const Atomic_file&) = delete;
-  Atomic_file& operator=(const Atomic_file&) = delete;
+  std::setvbuf(stream_, nullptr, _IOFBF, stream_buffer_size);
+}
 
-  /// appends `size` bytes.
-  void write(const void* data, std::size_t size) {
-    if (std::fwrite(data, 1, size, stream_) != size) fail();
-  }
-  /// appends text.
-  void write(std::string_view text) { write(text.data(), text.size()); }
+Atomic_file::~Atomic_file() {
+  if (stream_) std::fclose(stream_);
+  if (!committed_) discard();
+}
 
-  /// closes the temporary file and renames it onto the target.
-  void commit() {
-    std::FILE* stream = stream_;
-    stream_ = nullptr;
-    if (std::fclose(stream) != 0) fail();
-    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) fail();
-    committed_ = true;
-  }
+void Atomic_file::write(const void* data, std::size_t size) {
+  if (std::fwrite(data, 1, size, stream_) != size) fail(errno);
+}
 
- private:
-  static constexpr std::size_t buffer_size = 1 << 20;
+void Atomic_file::commit() {
+  if (std::fflush(stream_) != 0) fail(errno);
+  if (std::ferror(stream_)) fail(EIO);  // a write through `stream()` failed earlier
+  std::FILE* stream = stream_;
+  stream_ = nullptr;
+  if (std::fclose(stream) != 0) fail(errno);
+  if (::fsync(descriptor_) != 0) fail(errno);  // a full disk or quota can surface only here
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) fail(errno);
+  committed_ = true;
+  sync_directory_of(path_);
+  ::close(descriptor_);
+  descriptor_ = -1;
+}
 
-  [[noreturn]] void fail() { throw file_error(path_, std::string("cannot write: ") + std::strerror(errno)); }
-  void discard() { ::unlink(temporary_.c_str()); }
+void Atomic_file::fail(int error) {
+  throw file_error(path_, std::string("cannot write: ") + std::strerror(error) +
+                              " (nothing written: a previous file of this name is unchanged)");
+}
 
-  std::string path_;
-  std::string temporary_;
-  std::FILE* stream_ = nullptr;
-  bool committed_ = false;
-};
+void Atomic_file::discard() {
+  // removed while still locked, so that no clean-up sees it unlocked in between
+  ::unlink(temporary_.c_str());
+  if (descriptor_ >= 0) ::close(descriptor_);
+  descriptor_ = -1;
+}
+
+namespace {
 
 /// Buffers the text of an ASCII output, with shortest round-trip formatting of doubles.
 class Text_writer {

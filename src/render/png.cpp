@@ -4,9 +4,13 @@
 
 #include <prominent/render/render.h>
 
+#include "io/atomic_file.h"
+
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -47,43 +51,31 @@ void write_png(const std::string& path, const Image& image) {
   for (std::size_t p = 0, n = std::size_t(image.width) * image.height; p < n; ++p)
     for (int c = 0; c < channels; ++c) rows[p * channels + c] = image.rgba[p * 4 + c];
 
-  const std::string temporary = path + ".tmp-prominent";
+  // through the library's atomic file: the previous image or the complete new one, whatever happens
+  io::Atomic_file file(path);
   std::string error;
-  {
-    File file(std::fopen(temporary.c_str(), "wb"));
-    if (!file) throw std::runtime_error(path + ": cannot open for writing");
-    png_structp png =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, png_failure, png_warning_ignored);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!png || !info) {
-      png_destroy_write_struct(&png, &info);
-      std::remove(temporary.c_str());
-      throw std::runtime_error(path + ": cannot initialise the PNG encoder");
-    }
-    if (setjmp(png_jmpbuf(png))) {
-      png_destroy_write_struct(&png, &info);
-      file.reset();
-      std::remove(temporary.c_str());
-      throw std::runtime_error(path + ": PNG encoding failed: " + error);
-    }
-    png_init_io(png, file.get());
-    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, color_type,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    for (int y = 0; y < image.height; ++y)
-      png_write_row(png, rows.data() + std::size_t(y) * image.width * channels);
-    png_write_end(png, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, png_failure, png_warning_ignored);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
     png_destroy_write_struct(&png, &info);
-    if (std::fflush(file.get()) != 0 || std::ferror(file.get())) {
-      file.reset();
-      std::remove(temporary.c_str());
-      throw std::runtime_error(path + ": write failed (disk full?)");
-    }
+    throw std::runtime_error(path + ": cannot initialise the PNG encoder");
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
+  if (setjmp(png_jmpbuf(png))) {
+    const int write_error = errno;
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error(
+        path + ": PNG encoding failed: " + error +
+        (write_error != 0 ? std::string(": ") + std::strerror(write_error) : std::string()));
   }
+  png_init_io(png, file.stream());
+  png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, color_type,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y)
+    png_write_row(png, rows.data() + std::size_t(y) * image.width * channels);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  file.commit();
 }
 
 Image read_png(const std::string& path) {

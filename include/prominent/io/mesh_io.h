@@ -70,6 +70,11 @@ struct Read_options {
 Read_report read_mesh(const std::string& path, Mesh& mesh, Vertex_table* attributes = nullptr,
                       const Read_options& options = {});
 
+/// returns the number of vertices the file at `path` declares, read without decoding its body (PLY and
+/// OFF: the header; OBJ: its `v` lines; STL: half its triangles, what a closed surface has), to size a run
+/// before reading; 0 when it cannot tell (the reader then says what is wrong).
+std::size_t declared_vertex_count(const std::string& path);
+
 /// Options of `write_mesh`.
 struct Write_options {
   std::string refuse_path;  ///< a path (typically the input) that must not be overwritten
