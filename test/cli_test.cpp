@@ -781,12 +781,12 @@ TEST(Cli, RefusesARunEstimatedNotToFitInMemoryWithTheEstimateAndTheWayOut) {
       input, prominent::test::build_mesh<prominent::io::Mesh>(prominent::test::make_sphere(1, 3)));
   const Cli_run small = directory.run("field " + quote(input) + " -o " + quote(output) + " --max-memory 1M");
   EXPECT_EQ(small.exit_code, 1);
-  EXPECT_EQ(small.err.rfind("prominent: error: " + input +
-                                ": not started: `prominent field` on 642 vertices needs "
-                                "about 33.",
-                            0),
-            0u)
-      << small.err;  // 1.1 x (30 MB + 642 x 1350 B)
+  EXPECT_EQ(
+      small.err.rfind("prominent: error: " + input +
+                          ": not started: `prominent field` on 642 vertices needs about 63.9 MB of memory",
+                      0),
+      0u)
+      << small.err;  // 1.1 x (60 MB + 642 x 1350 B)
   EXPECT_NE(small.err.find("but the limit is 1 MB (--max-memory); decimate the mesh to at most 0 vertices"),
             std::string::npos)
       << small.err;

@@ -169,8 +169,8 @@ struct Memory_figure {
   double fixed, per_vertex;
 };
 constexpr Memory_figure memory_figures[] = {
-    {"curvature", 30e6, 520}, {"field", 30e6, 1350},    {"color", 30e6, 1360},   {"curves", 30e6, 1360},
-    {"render", 100e6, 1000},  {"compare", 100e6, 1400}, {"enhance", 30e6, 2000},
+    {"curvature", 46e6, 515}, {"field", 60e6, 1350},   {"color", 60e6, 1360}, {"curves", 60e6, 1360},
+    {"compare", 60e6, 1360},  {"enhance", 60e6, 1480}, {"render", 10e6, 276},
 };
 /// the estimate is raised by this fraction: peak RSS varies from run to run and with the mesh
 constexpr double memory_margin = 0.1;
@@ -350,19 +350,24 @@ Mesh_job::Mesh_job(const std::string& input, const std::string& output,
 
 Loaded_mesh Mesh_job::load() {
   // Before reading: the reading itself takes a good part of the peak.
-  if (common_.max_memory != "0") {
-    Memory_limit limit;
-    if (common_.max_memory.empty()) {
-      limit = available_memory();
-    } else {
-      limit.bytes = parse_memory_size(common_.max_memory);
-      limit.source = "--max-memory";
-    }
-    check_memory(input, common_.command, io::declared_vertex_count(input), limit);
+  Memory_limit limit;
+  if (common_.max_memory.empty()) {
+    limit = available_memory();
+  } else if (common_.max_memory != "0") {
+    limit.bytes = parse_memory_size(common_.max_memory);
+    limit.source = "--max-memory";
   }
+  const std::size_t declared = io::declared_vertex_count(input);
+  if (common_.max_memory != "0") check_memory(input, common_.command, declared, limit);
   const Stopwatch clock;
   Loaded_mesh loaded = load_mesh(input, messages);
   read_seconds_ = clock.seconds();
+  const double estimate = estimate_memory(common_.command, loaded.mesh.number_of_vertices());
+  if (estimate > 0)
+    messages.print("  memory: about " + memory_text(estimate) + " at the peak (estimate)" +
+                   (limit.bytes > 0
+                        ? ", limit " + memory_text(double(limit.bytes)) + " (" + limit.source + ")"
+                        : std::string()));
   return loaded;
 }
 

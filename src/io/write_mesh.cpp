@@ -87,7 +87,9 @@ Atomic_file::Atomic_file(const std::string& path) : path_(path) {
     const int descriptor = ::mkstemp(temporary_.data());
     if (descriptor < 0)
       throw file_error(path, std::string("cannot create a file here: ") + std::strerror(errno));
-    if (::flock(descriptor, LOCK_EX) == 0 && is_named(descriptor, temporary_)) {
+    // Where the file system has no locks, the temporary stays unlocked: no clean-up can lock it either.
+    const bool is_locked = ::flock(descriptor, LOCK_EX) == 0;
+    if (!is_locked || is_named(descriptor, temporary_)) {
       descriptor_ = descriptor;
     } else {
       ::close(descriptor);  // removed by another run's clean-up before we locked it: take another name
