@@ -7,7 +7,8 @@
 # Each target's corpus grows in fuzz-corpus/<target>/ (seeded from test/data, kept between runs); a crash,
 # hang (over 10 s), leak, sanitizer report or allocation over 2 GB is written to fuzz-artifacts/<target>/
 # and fails the script. Rerun one input with: build-asan/bin/fuzz/<target> fuzz-artifacts/<target>/crash-...
-# Environment: JOBS (build jobs, default 1), BUILD_ROOT (default: the source tree).
+# Environment: JOBS (build jobs, default 1), BUILD_ROOT (default: the source tree), SKIP_BUILD=1 (run the
+# targets as built).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
@@ -19,10 +20,12 @@ jobs="${JOBS:-1}"
 root="${BUILD_ROOT:-$here}"
 build="$root/build-asan"
 
-"$here/scripts/install-deps.sh" --sanitize
-CC=clang CXX=clang++ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPROMINENT_SANITIZE=address,undefined \
-  -DPROMINENT_BUILD_FUZZERS=ON -DPROMINENT_BUILD_BENCHMARKS=OFF -DPROMINENT_BUILD_EXAMPLES=OFF
-nice -n 19 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
+if [ -z "${SKIP_BUILD:-}" ]; then  # SKIP_BUILD=1: run the targets already built
+  "$here/scripts/install-deps.sh" --sanitize
+  CC=clang CXX=clang++ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPROMINENT_SANITIZE=address,undefined \
+    -DPROMINENT_BUILD_FUZZERS=ON -DPROMINENT_BUILD_BENCHMARKS=OFF -DPROMINENT_BUILD_EXAMPLES=OFF
+  nice -n 19 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
+fi
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:allocator_may_return_null=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"

@@ -443,6 +443,28 @@ TEST(MeshIo, VertexOfVeryHighDegreeIsReadWithoutQuadraticCost) {
   EXPECT_EQ(mesh.degree(Mesh::Vertex_index(0)), rim);
 }
 
+TEST(MeshIo, SelfOverlappingPolygonsFoundByFuzzingGiveAValidMeshOrAMessage) {
+  // Inputs found by the fuzz targets (test/fuzz): polygons of 5 and more corners that fold over themselves.
+  // CGAL's constrained-Delaunay triangulation of such a face bound a reference to a null face (UBSan,
+  // fuzz_read_stl) or left faces whose halfedges never close, so that `prominent info` looped for ever
+  // (fuzz_read_obj); such faces are now filled as holes, and a mesh that is still not valid is refused.
+  for (const std::string name : {"fuzz_self_overlapping_facet.stl", "fuzz_self_overlapping_face.obj"}) {
+    SCOPED_TRACE(name);
+    const std::string path = data_dir + "/" + name;
+    Mesh mesh;
+    try {
+      prominent::io::read_mesh(path, mesh);
+    } catch (const Mesh_io_error& error) {
+      EXPECT_EQ(std::string(error.what()).rfind(path + ": ", 0), 0u) << error.what();
+      continue;
+    }
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+    EXPECT_TRUE(CGAL::is_triangle_mesh(mesh));
+    const prominent::io::Mesh_report report = prominent::io::compute_mesh_report(path);
+    EXPECT_EQ(report.mesh.faces, mesh.number_of_faces());
+  }
+}
+
 TEST(MeshIo, WritesAtomicallyAndRefusesTheInput) {
   Temporary_directory directory;
   const std::string input = directory.file("input.ply");

@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <cmath>
 #include <set>
 #include <unordered_map>
 
@@ -52,6 +53,41 @@ std::size_t count_non_triangles(const PolygonRange& polygons) {
                                                 [](const auto& polygon) { return polygon.size() > 3; }));
 }
 
+/// the largest face whose simplicity is checked before its triangulation (the check is quadratic)
+constexpr std::size_t largest_checked_face = 1000;
+
+/// returns true if face `f` of `mesh`, projected along its normal, is a simple polygon: no two edges
+/// meet but consecutive ones at their common vertex, and no edge folds back on the previous one. CGAL's
+/// triangulation of a face by a constrained Delaunay triangulation assumes it; on a self-overlapping face
+/// it binds a reference to a null face (UBSan) or leaves a corrupt mesh whose faces never close (found
+/// by fuzz_read_stl and fuzz_read_obj).
+bool is_simple_face(Mesh::Face_index f, const Mesh& mesh) {
+  const Kernel::Vector_3 normal = PMP::compute_face_normal(f, mesh);
+  if (normal == CGAL::NULL_VECTOR) return false;
+  // an orthonormal basis (u, w) of the plane across the normal
+  const Kernel::Vector_3 n = normal / std::sqrt(normal.squared_length());
+  const Kernel::Vector_3 axis = std::abs(n.x()) < 0.5 ? Kernel::Vector_3(1, 0, 0) : Kernel::Vector_3(0, 1, 0);
+  Kernel::Vector_3 u = CGAL::cross_product(n, axis);
+  u = u / std::sqrt(u.squared_length());
+  const Kernel::Vector_3 w = CGAL::cross_product(n, u);
+  std::vector<Kernel::Point_2> corners;
+  for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+    const Kernel::Vector_3 p = mesh.point(v) - CGAL::ORIGIN;
+    corners.emplace_back(p * u, p * w);
+  }
+  const std::size_t size = corners.size();
+  const auto edge = [&](std::size_t i) { return Kernel::Segment_2(corners[i], corners[(i + 1) % size]); };
+  for (std::size_t i = 0; i < size; ++i) {
+    const Kernel::Point_2 &a = corners[i], &b = corners[(i + 1) % size], &c = corners[(i + 2) % size];
+    if (CGAL::collinear(a, b, c) && (a - b) * (c - b) >= 0) return false;  // folds back (or repeats)
+    for (std::size_t j = i + 2; j < size; ++j) {
+      if ((j + 1) % size == i) continue;  // consecutive
+      if (CGAL::do_intersect(edge(i), edge(j))) return false;
+    }
+  }
+  return true;
+}
+
 /// builds `mesh` from a soup that is a valid polygon mesh and triangulates it; returns the number of
 /// polygons that were split into triangles.
 template <typename PolygonRange>
@@ -60,8 +96,21 @@ std::size_t build_triangulated(const std::string& path, const std::vector<Point_
   mesh.clear();
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
   const std::size_t non_triangles = count_non_triangles(polygons);
-  if (non_triangles > 0 && !PMP::triangulate_faces(mesh))
-    throw file_error(path, "could not triangulate all of its " + std::to_string(non_triangles) + " polygons");
+  if (non_triangles == 0) return 0;
+  const auto failed = [&] {
+    return file_error(path,
+                      "could not triangulate all of its " + std::to_string(non_triangles) + " polygons");
+  };
+  std::vector<Mesh::Face_index> faces(mesh.faces().begin(), mesh.faces().end());
+  for (const Mesh::Face_index f : faces) {
+    const std::size_t degree = mesh.degree(f);
+    if (degree <= 3) continue;
+    // quads are split along a diagonal; a larger face that is not simple is filled as a hole instead
+    const bool is_cdt_safe = degree == 4 || (degree <= largest_checked_face && is_simple_face(f, mesh));
+    if (!PMP::triangulate_face(f, mesh, CGAL::parameters::use_delaunay_triangulation(is_cdt_safe)))
+      throw failed();
+  }
+  if (!CGAL::is_valid_polygon_mesh(mesh)) throw failed();
   return non_triangles;
 }
 
