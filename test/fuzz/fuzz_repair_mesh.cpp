@@ -3,7 +3,8 @@
 // points lie on a 4x4x4 grid (so duplicate points, collinear corners, repeated and flipped polygons,
 // non-manifold edges and vertices are frequent, as the fuzzer would rarely find them in raw text), written
 // as OFF and read: validation, CGAL's repair steps and the orientation of `read_mesh`, the report of
-// `prominent info` and a write of the result, which must read back with the same size.
+// `prominent info` and a write of the result, which must read back (with the same size, unless it has
+// duplicate faces).
 
 #include "fuzz_support.h"
 
@@ -60,9 +61,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   prominent::io::compute_mesh_report(input);
   prominent::io::write_mesh(output, mesh);
   prominent::io::Mesh again;
-  prominent::io::read_mesh(output, again);
-  if (again.number_of_vertices() != mesh.number_of_vertices() ||
-      again.number_of_faces() != mesh.number_of_faces())
-    std::abort();  // what was written is not what was read back
+  prominent::io::read_mesh(output, again);  // our own output must read (a Mesh_io_error here is a bug)
+  // It reads back as written unless it has two faces on the same corners (a Surface_mesh may, through
+  // multi-edges, when the triangulation of a degenerate polygon makes them; as a soup that needs repair).
+  const bool is_same = again.number_of_vertices() == mesh.number_of_vertices() &&
+                       again.number_of_faces() == mesh.number_of_faces();
+  if (!is_same && prominent::io::compute_mesh_report(output).soup.duplicate_polygons == 0) std::abort();
   return 0;
 }
