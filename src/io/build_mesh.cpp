@@ -111,6 +111,9 @@ std::size_t build_triangulated(const std::string& path, const std::vector<Point_
       throw failed();
   }
   if (!CGAL::is_valid_polygon_mesh(mesh)) throw failed();
+  // The triangulation of a face removes it and adds its triangles: without this, a mesh read from a
+  // pentagon could not be written (found by fuzz_repair_mesh). Vertices are not removed: their order stays.
+  mesh.collect_garbage();
   return non_triangles;
 }
 
