@@ -189,7 +189,8 @@ class Smooth_field_solver {
     // p of the Hermitian matrix holds the conjugates of row p's entries, the diagonal and the unknown
     // neighbours joined by a non-zero weight, sorted by row. Columns are independent, so in parallel.
     const Eigen::Index size = Eigen::Index(unknowns.size());
-    typename Solver_traits_cg::Matrix matrix(static_cast<std::size_t>(size), static_cast<std::size_t>(size));
+    // the int constructor: CGAL 5.5's size_t one reads its is-symmetric flag before setting it (UBSan)
+    typename Solver_traits_cg::Matrix matrix(static_cast<int>(size), static_cast<int>(size));
     Complex_matrix& A = matrix.eigen_object();
     A.resize(size, size);
     int* outer = A.outerIndexPtr();
