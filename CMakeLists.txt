@@ -21,6 +21,7 @@ if(PROMINENT_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 include(GNUInstallDirs)
+include(cmake/prominent_sanitizers.cmake)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -51,6 +52,10 @@ endif()
 # The Python module `import prominent` (pybind11; built when found, PROMINENT_BUILD_PYTHON), after
 # enable_testing() so that its pytest suite is registered.
 add_subdirectory(python)
+
+if(PROMINENT_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
+endif()
 
 # Installation: headers, the libraries, the CLI and a package config for find_package(prominent).
 install(DIRECTORY include/prominent DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

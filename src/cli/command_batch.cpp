@@ -8,6 +8,7 @@
 // the same `--job` command lines on a cluster, then `--collate` writes the same summary.
 
 #include "common.h"
+#include "io/atomic_file.h"
 
 #include <prominent/io/mesh_report.h>
 
@@ -72,23 +73,11 @@ struct Job {
   bool is_up_to_date = false;
 };
 
-/// writes `bytes` to `path` atomically: a temporary file beside it, then a rename (as curve_lines.cpp writes
-/// its drawings); throws `std::runtime_error` naming the file on failure.
+/// writes `bytes` to `path` atomically (`io::Atomic_file`, as every output); throws naming the file.
 void write_file_atomically(const std::string& path, const std::string& bytes) {
-  const std::string temporary = path + ".tmp-prominent";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << bytes;
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw std::runtime_error(path + ": write failed");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
-  }
+  io::Atomic_file file(path);
+  file.write(bytes);
+  file.commit();
 }
 
 /// returns the lower-case extension of `path` with its dot.
