@@ -8,6 +8,8 @@
 #            parallel (TBB) by default, and the thread-count tests run one thread against two; with
 #            test/tsan.supp (see there why).
 #   all:     both.
+# The examples (each a test of the normal build) and the install test are not built or run here: the
+# examples make the same library calls as the tests.
 # Environment: JOBS (default 1), BUILD_ROOT (default: the source tree).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -37,10 +39,10 @@ export GLIBC_TUNABLES=""
 
 case "$mode" in
   address | all)
-    build_and_test "$root/build-asan" "address,undefined" ON -E downstream_find_package "$@"
+    build_and_test "$root/build-asan" "address,undefined" ON -E "downstream_find_package|^example_" "$@"
     ;;&
   thread | all)
-    build_and_test "$root/build-tsan" "thread" OFF -E downstream_find_package "$@"
+    build_and_test "$root/build-tsan" "thread" OFF -E "downstream_find_package|^example_" "$@"
     ;;
   address) ;;
   *)
