@@ -37,7 +37,7 @@ void run_color(const Color_options& options) {
       make_mapping(scalars, options.coloring, options.method + " curvature", messages);
 
   io::Vertex_table table = make_field_table(values);
-  const std::string column = scalar_column_name(kind);
+  const std::string column = curvature_scalar_column(kind);
   table.set(column, std::vector<float>(scalars.begin(), scalars.end()));  // smoothed as printed
   table.colors = map_colors(scalars, mapping);
   io::write_mesh(options.output, loaded.mesh, table, io::Write_options{options.input});

@@ -36,20 +36,6 @@ const std::map<std::string, Curvature_scalar>& curvature_scalar_names() {
   return names;
 }
 
-std::string scalar_column_name(Curvature_scalar kind) {
-  switch (kind) {
-    case Curvature_scalar::prominent:
-      return "prominent_curvature";
-    case Curvature_scalar::mean:
-      return "mean_curvature";
-    case Curvature_scalar::maximal:
-      return "maximal_curvature";
-    case Curvature_scalar::maximal_signed:
-      return "maximal_signed_curvature";
-  }
-  return "curvature";
-}
-
 std::vector<double> curvature_scalars(const Field_values& values, Curvature_scalar kind) {
   std::vector<double> scalars(values.differential_quantities.size());
   for (std::size_t v = 0; v < scalars.size(); ++v)

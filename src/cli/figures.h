@@ -21,8 +21,6 @@ namespace prominent::cli {
 
 /// The curvature scalars by their command-line names: prominent, mean, max, max-signed.
 const std::map<std::string, Curvature_scalar>& curvature_scalar_names();
-/// returns the PLY column of a curvature scalar: prominent_curvature, mean_curvature, ...
-std::string scalar_column_name(Curvature_scalar kind);
 /// returns a curvature scalar of every vertex.
 std::vector<double> curvature_scalars(const Field_values& values, Curvature_scalar kind);
 

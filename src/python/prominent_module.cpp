@@ -150,21 +150,6 @@ const std::map<std::string, render::Lighting> lighting_names{{"headlight", rende
                                                              {"lambert", render::Lighting::lambert},
                                                              {"none", render::Lighting::none}};
 
-/// returns the column name of a curvature scalar, as `prominent color` writes it.
-std::string scalar_column(Curvature_scalar kind) {
-  switch (kind) {
-    case Curvature_scalar::prominent:
-      return "prominent_curvature";
-    case Curvature_scalar::mean:
-      return "mean_curvature";
-    case Curvature_scalar::maximal:
-      return "maximal_curvature";
-    case Curvature_scalar::maximal_signed:
-      return "maximal_signed_curvature";
-  }
-  return "curvature";
-}
-
 /// The field chain's keyword arguments: the options of `prominent field`.
 Field_settings field_settings_of(const py::dict& options, int threads) {
   Field_settings settings;
@@ -564,7 +549,7 @@ py::dict color(const Float_array& vertices, const Index_array& triangles, const 
   std::vector<Rgb> colors;
   core::compute_coloring(scalars, mapping, colors);
   py::dict out = field_columns(values);
-  out[py::str(scalar_column(kind))] = column(scalars, [](double x) { return x; });
+  out[py::str(curvature_scalar_column(kind))] = column(scalars, [](double x) { return x; });
   out["red"] = column(colors, [](const Rgb& c) { return c[0]; }).attr("astype")("uint8");
   out["green"] = column(colors, [](const Rgb& c) { return c[1]; }).attr("astype")("uint8");
   out["blue"] = column(colors, [](const Rgb& c) { return c[2]; }).attr("astype")("uint8");

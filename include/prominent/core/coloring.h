@@ -111,6 +111,22 @@ struct Coloring_result {
   Color_mapping mapping;                       ///< the mapping used
 };
 
+/// returns the PLY column (and Python key) of a curvature scalar: prominent_curvature, mean_curvature,
+/// maximal_curvature or maximal_signed_curvature.
+inline const char* curvature_scalar_column(Curvature_scalar kind) {
+  switch (kind) {
+    case Curvature_scalar::prominent:
+      return "prominent_curvature";
+    case Curvature_scalar::mean:
+      return "mean_curvature";
+    case Curvature_scalar::maximal:
+      return "maximal_curvature";
+    case Curvature_scalar::maximal_signed:
+      return "maximal_signed_curvature";
+  }
+  return "curvature";
+}
+
 /// returns the scalar `kind` of `q`; `prominent_direction` is used by `Curvature_scalar::prominent` only.
 inline double curvature_scalar(const Jet_quantities& q, Curvature_scalar kind,
                                const Eigen::Vector3d& prominent_direction) {
