@@ -33,6 +33,19 @@ const Relief& preset_relief(const std::string& name) {
   return found->second;
 }
 
+// A straight stroke across a plane (half-thickness 0.2, 10,000 vertices, H = 4 h) with the given step.
+Relief_parameters straight_stroke(Step_profile profile, double half_width_in_edges, bool is_incised = false) {
+  Relief_parameters p;
+  p.base = {Base_kind::plane, 0.0};
+  p.motif.add_stroke(Vector2d(-0.6, 0.0), Vector2d(0.6, 0.0), 0.2);
+  p.target_vertices = 10000;
+  p.height_in_edges = 4.0;
+  p.half_width_in_edges = half_width_in_edges;
+  p.profile = profile;
+  p.is_incised = is_incised;
+  return p;
+}
+
 // The Jacobian of the exact surface by central differences (independent of the generator's formulas).
 Eigen::Matrix<double, 3, 2> numerical_jacobian(const Relief_surface& surface, const Vector2d& uv,
                                                double step) {
@@ -239,13 +252,7 @@ TEST(SyntheticRelief, CurvatureMatchesACircleThroughThreePoints) {
 TEST(SyntheticRelief, CurvatureOfAStraightStepMatchesTheProfile) {
   // Across a straight stroke on a plane the normal section is the graph of h(t) = H s(t / w), whose
   // curvature is -h'' / (1 + h'^2)^(3/2) (convex top positive).
-  Relief_parameters p;
-  p.base = {Base_kind::plane, 0.0};
-  p.motif.add_stroke(Vector2d(-0.6, 0.0), Vector2d(0.6, 0.0), 0.2);
-  p.target_vertices = 10000;
-  p.height_in_edges = 4.0;
-  p.half_width_in_edges = 2.0;
-  const Relief relief = generate_relief(p);
+  const Relief relief = generate_relief(straight_stroke(Step_profile::tanh, 2.0));
   constexpr double curvature_tolerance = 1e-6;
   std::size_t checked = 0;
   for (std::size_t v = 0; v < relief.number_of_vertices(); ++v) {
@@ -268,15 +275,7 @@ TEST(SyntheticRelief, IncisedRoundedAndRampProfilesHaveTheirCurvature) {
   // with H < 0, flat beyond; and with the ramp: straight over |t| < 0.9, flat beyond |t| > 1.1.
   for (const Step_profile profile : {Step_profile::rounded, Step_profile::ramp}) {
     SCOPED_TRACE(step_profile_name(profile));
-    Relief_parameters p;
-    p.base = {Base_kind::plane, 0.0};
-    p.motif.add_stroke(Vector2d(-0.6, 0.0), Vector2d(0.6, 0.0), 0.2);
-    p.target_vertices = 10000;
-    p.height_in_edges = 4.0;
-    p.half_width_in_edges = 3.0;
-    p.profile = profile;
-    p.is_incised = true;
-    const Relief relief = generate_relief(p);
+    const Relief relief = generate_relief(straight_stroke(profile, 3.0, true));
     const double H = relief.height, w = relief.half_width;
     EXPECT_LT(H, 0.0);
     std::size_t checked = 0, steep = 0;
@@ -301,8 +300,7 @@ TEST(SyntheticRelief, IncisedRoundedAndRampProfilesHaveTheirCurvature) {
     EXPECT_GT(checked, 500u);
     EXPECT_GT(steep, 100u);
   }
-  // The ramp's rounded creases: the curvature peaks there, finite, with the sign of a groove's lip (concave
-  // at the top edge of an incision seen from outside is convex: the lip, t = 1, bulges out).
+  // The ramp's profile: half-way at t = 0, flat beyond the blends, and half the straight slope at a crease.
   EXPECT_NEAR(step_profile_value(Step_profile::ramp, 0.0), 0.5, 1e-15);
   EXPECT_NEAR(step_profile_value(Step_profile::ramp, 1.2), 0.0, 1e-15);
   EXPECT_NEAR(step_profile_value(Step_profile::ramp, -1.2), 1.0, 1e-15);
@@ -316,14 +314,7 @@ TEST(SyntheticRelief, ResolvedCurvatureAveragesAcrossTheFeature) {
   // creases are lower and wider, with the same sign.
   for (const Step_profile profile : {Step_profile::tanh, Step_profile::ramp}) {
     SCOPED_TRACE(step_profile_name(profile));
-    Relief_parameters p;
-    p.base = {Base_kind::plane, 0.0};
-    p.motif.add_stroke(Vector2d(-0.6, 0.0), Vector2d(0.6, 0.0), 0.2);
-    p.target_vertices = 10000;
-    p.height_in_edges = 4.0;
-    p.half_width_in_edges = 3.0;
-    p.profile = profile;
-    const Relief relief = generate_relief(p);
+    const Relief relief = generate_relief(straight_stroke(profile, 3.0));
     double largest = 0.0, largest_resolved = 0.0, largest_difference = 0.0;
     for (std::size_t v = 0; v < relief.number_of_vertices(); ++v)
       if (relief.is_feature[v]) largest = std::max(largest, std::abs(relief.curvatures[v]));

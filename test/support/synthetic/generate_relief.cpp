@@ -168,6 +168,7 @@ Relief generate_relief(const Relief_parameters& parameters) {
   relief.smooth_input_positions.resize(n);
   relief.smooth_input_normals.resize(n);
   std::vector<Eigen::Vector3d> input_tangents(n);
+  std::vector<Eigen::Vector2d> domain_directions(n);  // of the truth's direction, for the resolved curvature
   const double singular_cap = std::max(singular_distance_cap * relief.grid_spacing, 2.0 * singular_margin);
   int hint = -1;
   for (std::size_t v = 0; v < n; ++v) {
@@ -175,6 +176,7 @@ Relief generate_relief(const Relief_parameters& parameters) {
     const auto [distance, singular_distance] = p.motif.evaluate(uv, singular_cap, hint);
     hint = distance.piece;
     const Surface_sample s = clean.sample(uv, distance);
+    domain_directions[v] = s.domain_direction;
     relief.clean_positions[v] = s.position;
     relief.clean_normals[v] = s.normal;
     relief.directions[v] = s.direction;
@@ -208,7 +210,7 @@ Relief generate_relief(const Relief_parameters& parameters) {
     for (std::size_t v = 0; v < n; ++v) {
       if (!relief.is_feature[v]) continue;
       const Eigen::Vector2d& uv = relief.domain_points[v];
-      const Eigen::Vector2d along = clean.sample(uv).domain_direction;
+      const Eigen::Vector2d& along = domain_directions[v];
       double sum = 0.0, weights = 0.0;
       for (int k = -4; k <= 4; ++k) {
         const double offset = 0.5 * k * resolution, weight = std::exp(-0.125 * k * k);
