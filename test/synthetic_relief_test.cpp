@@ -309,6 +309,43 @@ TEST(SyntheticRelief, IncisedRoundedAndRampProfilesHaveTheirCurvature) {
   EXPECT_NEAR(slope, -0.25, 1e-12);  // half-way through the blend, half the straight part's -1/2
 }
 
+TEST(SyntheticRelief, RidgeProfileMakesARidgeOrAValleyAlongTheOutline) {
+  // h(t) = H (1 + cos(pi t)) / 2 over |t| < 1, 0 elsewhere: a ridge on the outline of a raised stroke
+  // (crest curvature pi^2 H / (2 w^2), convex positive), a valley of an incised one; flat inside and out.
+  for (const bool is_incised : {false, true}) {
+    SCOPED_TRACE(is_incised ? "incised" : "raised");
+    const Relief relief = generate_relief(straight_stroke(Step_profile::ridge, 3.0, is_incised));
+    const double H = relief.height, w = relief.half_width;
+    EXPECT_EQ(H < 0.0, is_incised);
+    std::size_t checked = 0, crest = 0;
+    for (std::size_t v = 0; v < relief.number_of_vertices(); ++v) {
+      const Vector2d& uv = relief.domain_points[v];
+      const double t = relief.signed_distances[v] / w;
+      if (std::abs(uv.x()) > 0.5 || std::abs(t) > 2.0 || std::abs(std::abs(t) - 1.0) < 0.05) continue;
+      double expected = 0.0, height = 0.0;
+      if (std::abs(t) < 1.0) {
+        const double slope = -0.5 * pi * H / w * std::sin(pi * t);
+        const double second = -0.5 * pi * pi * H / (w * w) * std::cos(pi * t);
+        expected = -second / std::pow(1.0 + slope * slope, 1.5);
+        height = 0.5 * H * (1.0 + std::cos(pi * t));
+      }
+      EXPECT_NEAR(relief.clean_positions[v].z(), height, 1e-9 * std::abs(H));
+      EXPECT_NEAR(relief.curvatures[v], expected, 1e-5 * std::abs(H) / (w * w)) << "t " << t;
+      if (std::abs(t) < 0.1) {
+        EXPECT_GT(relief.curvatures[v] * H,
+                  0.5 * 0.5 * pi * pi * H * H / (w * w));  // slope-reduced off the crest
+        ++crest;
+      }
+      ++checked;
+    }
+    EXPECT_GT(checked, 500u);
+    EXPECT_GT(crest, 20u);
+  }
+  EXPECT_EQ(step_profile_value(Step_profile::ridge, 0.0), 1.0);
+  EXPECT_EQ(step_profile_value(Step_profile::ridge, -1.5), 0.0);
+  EXPECT_EQ(step_profile_value(Step_profile::ridge, 1.5), 0.0);
+}
+
 TEST(SyntheticRelief, ResolvedCurvatureAveragesAcrossTheFeature) {
   // On a smooth wide step the resolved curvature is close to the curvature; on the ramp its peaks at the
   // creases are lower and wider, with the same sign.
@@ -390,7 +427,7 @@ TEST(SyntheticRelief, OutliersAreSparseAndOfTheirSize) {
 
 TEST(SyntheticRelief, ValidationFamiliesDrawTheirMotifFromTheSeed) {
   const std::vector<std::string> names = validation_family_names();
-  EXPECT_EQ(names.size(), 8u);
+  EXPECT_EQ(names.size(), 11u);
   for (const std::string& name : names) {
     SCOPED_TRACE(name);
     const Relief_parameters first = validation_family(name, 10000, 0.3, 1);

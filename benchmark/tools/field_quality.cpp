@@ -164,7 +164,14 @@ struct Relief_case {
   /// vertices far from every feature and from the boundary (see `far_feature_distance_in_edges`): flat
   /// base or plateau, where beta = 1 is a false alarm
   std::vector<std::size_t> far_vertices;
+  /// feature vertices where the truth bends faster than 1 / l across the feature (its resolved curvature,
+  /// `bending_curvature_in_edges`): ridge and valley crests, step shoulders; where the ridge branch of Eq. 2
+  /// and 4 can fire
+  std::vector<std::size_t> bending_vertices;
 };
+
+/// the curvature (times the median edge length) above which a feature vertex counts as bending.
+constexpr double bending_curvature_in_edges = 1.0;
 
 /// a vertex is far from the features when its domain distance to the motif exceeds the feature band by
 /// this many nominal edges (more than the step fit's radius) and the boundary is twice as far.
@@ -190,6 +197,9 @@ Relief_case make_case(const std::string& family, double noise, std::size_t verte
   const double far = band + far_feature_distance_in_edges * c.relief.grid_spacing;
   for (std::size_t v = 0; v < c.relief.number_of_vertices(); ++v) {
     if (c.relief.is_feature[v]) c.feature_vertices.push_back(v);
+    if (c.relief.is_feature[v] &&
+        std::abs(c.relief.resolved_curvatures[v]) * c.relief.median_edge_length > bending_curvature_in_edges)
+      c.bending_vertices.push_back(v);
     if (std::abs(c.relief.signed_distances[v]) > far && c.relief.boundary_distances[v] > 2 * far)
       c.far_vertices.push_back(v);
   }
@@ -199,10 +209,12 @@ Relief_case make_case(const std::string& family, double noise, std::size_t verte
 
 /// returns the errors of `direction_of(vertex)` on the feature vertices of `c`.
 template <typename DirectionOf>
-Error_statistics feature_errors(const Relief_case& c, DirectionOf direction_of) {
+Error_statistics feature_errors(const Relief_case& c, DirectionOf direction_of,
+                                const std::vector<std::size_t>* subset = nullptr) {
+  const std::vector<std::size_t>& vertices = subset ? *subset : c.feature_vertices;
   std::vector<double> errors;
-  errors.reserve(c.feature_vertices.size());
-  for (std::size_t v : c.feature_vertices)
+  errors.reserve(vertices.size());
+  for (std::size_t v : vertices)
     errors.push_back(line_angle(direction_of(Vertex(std::uint32_t(v))), c.relief.directions[v],
                                 c.relief.clean_normals[v]));
   return summarize(std::move(errors));
@@ -211,10 +223,12 @@ Error_statistics feature_errors(const Relief_case& c, DirectionOf direction_of) 
 /// What one run of the chain gave on one mesh.
 struct Field_scores {
   Error_statistics prominent, principal, relief;
+  Error_statistics bending;  ///< the prominent field on `Relief_case::bending_vertices`
   double smoothness = 0;  ///< mean line angle (degrees) between the directions at the ends of interior edges
   double beta_fraction = 0;          ///< fraction of vertices with beta = 1
   double feature_beta_fraction = 0;  ///< ... of the feature vertices
   double far_beta_fraction = 0;      ///< ... of the vertices far from the features (false alarms)
+  double bending_beta_fraction = 0;  ///< ... of the bending vertices
   double seconds = 0;                ///< wall time of compute_prominent_field
 };
 
@@ -242,6 +256,9 @@ Field_scores score_field(const Relief_case& c, const Settings& settings, Field_r
   scores.prominent = feature_errors(c, [&](Vertex v) { return to_eigen(get(prominent_map, v)); });
   scores.principal = feature_errors(c, [&](Vertex v) { return to_eigen(get(quantities_map, v).t1); });
   scores.relief = feature_errors(c, [&](Vertex v) { return to_eigen(get(relief_map, v)); });
+  if (!c.bending_vertices.empty())
+    scores.bending = feature_errors(
+        c, [&](Vertex v) { return to_eigen(get(prominent_map, v)); }, &c.bending_vertices);
 
   std::size_t interior_edges = 0;
   for (auto e : edges(c.mesh)) {
@@ -261,6 +278,7 @@ Field_scores score_field(const Relief_case& c, const Settings& settings, Field_r
   };
   scores.feature_beta_fraction = fraction_on(c.feature_vertices);
   scores.far_beta_fraction = fraction_on(c.far_vertices);
+  scores.bending_beta_fraction = fraction_on(c.bending_vertices);
   return scores;
 }
 
@@ -288,8 +306,8 @@ void run_default_mode(const Settings& settings, std::size_t vertex_count, std::u
   std::printf(
       "| family | noise | vertices | features | prominent line | prominent vector | principal t1 | "
       "relief g | smoothness | beta = 1 | on features | far from them | prominent / principal median | "
-      "time (s) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "bending > 1/l: vertices | prominent line there | beta = 1 there | time (s) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   const auto cell = [](const Error_statistics& s) {
     char text[64];
     std::snprintf(text, sizeof text, "%.1f / %.1f / %.1f", s.mean, s.median, s.upper);
@@ -301,11 +319,16 @@ void run_default_mode(const Settings& settings, std::size_t vertex_count, std::u
       const Relief_case c = make_case(family, noise, vertex_count, seed);
       const Field_scores line = score_field(c, settings, Field_representation::line, threads);
       const Field_scores vector = score_field(c, settings, Field_representation::vector, threads);
-      std::printf("| %s | %.2f | %zu | %zu | %s | %s | %s | %s | %.2f | %.3f | %.3f | %.3f | %.2f | %.2f |\n",
-                  family.c_str(), noise, c.relief.number_of_vertices(), c.feature_vertices.size(),
-                  cell(line.prominent).c_str(), cell(vector.prominent).c_str(), cell(line.principal).c_str(),
-                  cell(line.relief).c_str(), line.smoothness, line.beta_fraction, line.feature_beta_fraction,
-                  line.far_beta_fraction, line.prominent.median / line.principal.median, line.seconds);
+      const std::string bending = c.bending_vertices.empty() ? "-" : cell(line.bending);
+      std::printf(
+          "| %s | %.2f | %zu | %zu | %s | %s | %s | %s | %.2f | %.3f | %.3f | %.3f | %.2f | %zu | %s | %.3f "
+          "| "
+          "%.2f |\n",
+          family.c_str(), noise, c.relief.number_of_vertices(), c.feature_vertices.size(),
+          cell(line.prominent).c_str(), cell(vector.prominent).c_str(), cell(line.principal).c_str(),
+          cell(line.relief).c_str(), line.smoothness, line.beta_fraction, line.feature_beta_fraction,
+          line.far_beta_fraction, line.prominent.median / line.principal.median, c.bending_vertices.size(),
+          bending.c_str(), line.bending_beta_fraction, line.seconds);
       std::fflush(stdout);
     }
   }

@@ -41,6 +41,8 @@ std::string step_profile_name(Step_profile profile) {
       return "ramp";
     case Step_profile::rounded:
       return "rounded";
+    case Step_profile::ridge:
+      return "ridge";
   }
   return "unknown";
 }
@@ -66,6 +68,12 @@ double step_profile_value(Step_profile profile, double t, double* derivative) {
         slope = -0.25 * pi * std::cos(0.5 * pi * t);
       } else {
         value = t < 0.0 ? 1.0 : 0.0;
+      }
+      break;
+    case Step_profile::ridge:
+      if (std::abs(t) < 1.0) {
+        value = 0.5 * (1.0 + std::cos(pi * t));
+        slope = -0.5 * pi * std::sin(pi * t);
       }
       break;
   }

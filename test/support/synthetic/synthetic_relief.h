@@ -10,7 +10,7 @@
 //     P(u, v) = X(u, v) + H s(d(u, v) / w) N(u, v),
 // where d is the signed distance in the domain to a motif (negative inside), H the relief height (positive:
 // the motif is raised; negative: incised), w the step's half-width and s a step profile falling from 1 inside
-// to 0 outside (`Step_profile`). Conventions (doc/method.md §1):
+// to 0 outside, or a ridge along the outline (`Step_profile`). Conventions (doc/method.md §1):
 //  - normals are outward: +z for the plane, away from the axis for the cylinder, from the centre for the
 //  sphere;
 //  - curvature is positive on convex bulges for outward normals (a sphere of radius R has +1/R);
@@ -88,10 +88,13 @@ std::string base_kind_name(Base_kind kind);
 ///  - `tanh`: (1 - tanh t) / 2, smooth, most of the fall within |t| < 2;
 ///  - `ramp`: a linear fall over |t| < 1 with creases at t = -1 and 1 (worked stone, CAD-like edges); the
 ///    creases are rounded over |t -+ 1| < 0.1 only so that the truth's curvature stays finite there;
-///  - `rounded`: (1 - sin(pi t / 2)) / 2 over |t| < 1, flat outside: rounded shoulders, tangent-continuous.
-enum class Step_profile { tanh, ramp, rounded };
+///  - `rounded`: (1 - sin(pi t / 2)) / 2 over |t| < 1, flat outside: rounded shoulders, tangent-continuous;
+///  - `ridge`: not a step but a ridge along the motif's outline, (1 + cos(pi t)) / 2 over |t| < 1, 0 inside
+///    and outside: raised, a ridge whose crest bends by pi^2 H / (2 w^2); incised, a valley (an incised
+///    outline). Its crest is where Eq. 2 and 4 of the paper take their ridge branch.
+enum class Step_profile { tanh, ramp, rounded, ridge };
 
-/// returns "tanh", "ramp" or "rounded".
+/// returns "tanh", "ramp", "rounded" or "ridge".
 std::string step_profile_name(Step_profile profile);
 
 /// returns s(t) and, in `derivative` if given, s'(t) of `profile`.
@@ -327,8 +330,8 @@ Relief generate_relief(const Relief_parameters& parameters);
 
 /// returns the names of the validation families (BENCHMARKS.md: reliefs the presets do not make): raised and
 /// incised motifs, tanh, ramp and rounded profiles, step half-widths 1 to 8 edges, plane, cylinder and
-/// sphere, and the noise kinds: Gaussian with a large tangential part, sparse outliers, scan-line correlated
-/// noise.
+/// sphere, the noise kinds: Gaussian with a large tangential part, sparse outliers, scan-line correlated
+/// noise; and ridges and valleys (the `ridge` profile) sharper than one over the edge length at the crest.
 std::vector<std::string> validation_family_names();
 
 /// returns the parameters of validation family `name`: its motif is drawn from `seed` (random strokes,

@@ -46,6 +46,10 @@ const std::vector<Family>& families() {
        [](Relief_parameters& p) { p.outlier_fraction = 0.002; p.outlier_size_in_edges = 4.0; }},
       {"plane_scan_lines", plane, plane_min, plane_max, P::ramp, false, 2.0, 3.0,
        [](Relief_parameters& p) { p.scan_line_correlation_in_edges = 25.0; }},
+      // ridges and valleys along the motif's outline (crest curvatures pi^2 H / (2 w^2): 3.2, 1.5 and 2.7 / l)
+      {"plane_raised_ridges", plane, plane_min, plane_max, P::ridge, false, 1.25, 2.0, {}},
+      {"plane_incised_valleys", plane, plane_min, plane_max, P::ridge, true, 2.0, 2.5, {}},
+      {"cylinder_raised_ridges", cylinder, {-0.75, -0.9}, {0.75, 0.9}, P::ridge, false, 1.5, 2.5, {}},
   };
   // clang-format on
   return all;
