@@ -264,6 +264,34 @@ TEST(CliColor, CurvesSvgHoldsTheOneReliefEdge) {
   EXPECT_NE(header.find("property float strength"), std::string::npos) << header;
 }
 
+TEST(CliColor, RidgeCurvesKeepTheirThresholdWhatever_c_kappa) {
+  // The ridge and valley curves' default threshold is 1 / l, their own: it used to be the field's
+  // c_kappa / l, which at the paper's c_kappa = 3 (now the field's default) would drop nearly every ridge.
+  const Step_directory d;
+  std::string thresholds[2], outputs[2];
+  const char* c_kappas[2] = {"1", "3"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string ply = d.file("ridges_" + std::to_string(k) + ".ply");
+    const Cli_run run = d.run("curves " + quote(d.file("step.ply")) + " -o " + quote(ply) +
+                              " --type ridge --curvature-threshold " + c_kappas[k]);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(run.err, match, std::regex("ridge curves: threshold ([0-9.e+-]+)")))
+        << run.err;
+    thresholds[k] = match[1];
+    outputs[k] = read_file(ply);
+  }
+  EXPECT_EQ(thresholds[0], thresholds[1]);
+  EXPECT_EQ(outputs[0], outputs[1]);
+  // and it is 1 / l: the field prints c_kappa / l, here at c_kappa = 1
+  const Cli_run field = d.run("field " + quote(d.file("step.ply")) + " -o " + quote(d.file("field.ply")) +
+                              " --curvature-threshold 1");
+  ASSERT_EQ(field.exit_code, 0) << field.err;
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(field.err, match, std::regex("c_kappa / l = ([0-9.e+-]+)"))) << field.err;
+  EXPECT_NEAR(std::stod(thresholds[0]), std::stod(match[1]), 0.01 * std::stod(match[1]));
+}
+
 TEST(CliColor, BadArgumentsExitTwoWithoutOutput) {
   const Step_directory d;
   const std::string input = quote(d.file("step.ply"));

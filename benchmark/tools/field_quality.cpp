@@ -229,6 +229,8 @@ struct Field_scores {
   double feature_beta_fraction = 0;  ///< ... of the feature vertices
   double far_beta_fraction = 0;      ///< ... of the vertices far from the features (false alarms)
   double bending_beta_fraction = 0;  ///< ... of the bending vertices
+  double ridge_fraction = 0;         ///< fraction of vertices whose beta = 1 comes from the ridge branch
+  double ridge_only_fraction = 0;    ///< ... from the ridge branch alone (the step test failed)
   double seconds = 0;                ///< wall time of compute_prominent_field
 };
 
@@ -279,6 +281,9 @@ Field_scores score_field(const Relief_case& c, const Settings& settings, Field_r
   scores.feature_beta_fraction = fraction_on(c.feature_vertices);
   scores.far_beta_fraction = fraction_on(c.far_vertices);
   scores.bending_beta_fraction = fraction_on(c.bending_vertices);
+  const auto& branches = result.beta_branches;  // none, ridge, step, ridge and step
+  scores.ridge_fraction = double(branches[1] + branches[3]) / double(result.number_of_vertices);
+  scores.ridge_only_fraction = double(branches[1]) / double(result.number_of_vertices);
   return scores;
 }
 
@@ -306,11 +311,12 @@ void run_default_mode(const Settings& settings, std::size_t vertex_count, std::u
   std::printf(
       "| family | noise | vertices | features | prominent line | prominent vector | principal t1 | "
       "relief g | smoothness | beta = 1 | on features | far from them | prominent / principal median | "
-      "bending > 1/l: vertices | prominent line there | beta = 1 there | time (s) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "bending > 1/l: vertices | prominent line there | beta = 1 there | ridge branch (alone) | time (s) "
+      "|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   const auto cell = [](const Error_statistics& s) {
     char text[64];
-    std::snprintf(text, sizeof text, "%.1f / %.1f / %.1f", s.mean, s.median, s.upper);
+    std::snprintf(text, sizeof text, "%.2f / %.2f / %.2f", s.mean, s.median, s.upper);
     return std::string(text);
   };
   for (const std::string& family : table_families) {
@@ -323,12 +329,13 @@ void run_default_mode(const Settings& settings, std::size_t vertex_count, std::u
       std::printf(
           "| %s | %.2f | %zu | %zu | %s | %s | %s | %s | %.2f | %.3f | %.3f | %.3f | %.2f | %zu | %s | %.3f "
           "| "
-          "%.2f |\n",
+          "%.3f (%.3f) | %.2f |\n",
           family.c_str(), noise, c.relief.number_of_vertices(), c.feature_vertices.size(),
           cell(line.prominent).c_str(), cell(vector.prominent).c_str(), cell(line.principal).c_str(),
           cell(line.relief).c_str(), line.smoothness, line.beta_fraction, line.feature_beta_fraction,
           line.far_beta_fraction, line.prominent.median / line.principal.median, c.bending_vertices.size(),
-          bending.c_str(), line.bending_beta_fraction, line.seconds);
+          bending.c_str(), line.bending_beta_fraction, line.ridge_fraction, line.ridge_only_fraction,
+          line.seconds);
       std::fflush(stdout);
     }
   }

@@ -17,8 +17,10 @@ namespace prominent::cli {
 
 namespace {
 
-/// the demarcating threshold by default: this fraction of c_kappa / l^2 (C has units of 1 / length^2).
-constexpr double demarcating_threshold_factor = 0.5;
+/// the ridge and valley threshold by default, |k1| >= this / l, and the demarcating one, C(g_d) >= this
+/// / l^2 (C has units of 1 / length^2). Their own constants, not the field's c_kappa: at the paper's
+/// c_kappa = 3 (a radius of a third of an edge) hardly any ridge would be drawn (doc/method.md §6, §10).
+constexpr double ridge_threshold_in_edges = 1.0, demarcating_threshold_in_edges = 0.5;
 /// stroke widths in pixels, from strength 0 to the 90th percentile and above.
 constexpr double thinnest_stroke = 0.75, widest_stroke = 3.0;
 /// a curve point is hidden when the surface lies in front of it by more than this many pixels' worth.
@@ -45,7 +47,7 @@ void add_curve_line_options(CLI::App& command, Curve_line_options& options) {
   command
       .add_option("--threshold", options.threshold,
                   "curve strength threshold, 0: the type's default (relief: the field's step strength "
-                  "threshold; ridge, valley: |k1| >= c_kappa / l; demarcating: C(g_d) >= 0.5 c_kappa / l^2)")
+                  "threshold; ridge, valley: |k1| >= 1 / l; demarcating: C(g_d) >= 0.5 / l^2)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command.add_option("--min-segments", options.minimal_segments, "drop curves with fewer segments")
@@ -66,10 +68,10 @@ Curve_lines extract_curve_lines(const io::Mesh& mesh, const Field_values& values
         break;
       case Curve_type::ridge:
       case Curve_type::valley:
-        lines.threshold = r.curvature_threshold;
+        lines.threshold = ridge_threshold_in_edges / r.median_edge_length;
         break;
       case Curve_type::demarcating:
-        lines.threshold = demarcating_threshold_factor * r.curvature_threshold / r.median_edge_length;
+        lines.threshold = demarcating_threshold_in_edges / (r.median_edge_length * r.median_edge_length);
         break;
     }
   }

@@ -689,14 +689,15 @@ py::list curves(const Float_array& vertices, const Index_array& triangles, const
   if ((kind == Curve_type::ridge || kind == Curve_type::demarcating) &&
       r.differential_quantities.jet_degree < 3)
     throw Value_error(type + " curves need jets of degree 3 or more (degree)");
-  // the CLI's defaults (curve_lines.cpp): the step strength, c_kappa / l, or 0.5 c_kappa / l^2
+  // the CLI's defaults (curve_lines.cpp): the step strength, 1 / l, or 0.5 / l^2
   if (!(threshold > 0)) {
+    const double l = r.median_edge_length;
     if (kind == Curve_type::relief_edge)
       threshold = r.strength_threshold;
     else if (kind == Curve_type::demarcating)
-      threshold = 0.5 * r.curvature_threshold / r.median_edge_length;
+      threshold = 0.5 / (l * l);
     else
-      threshold = r.curvature_threshold;
+      threshold = 1.0 / l;
   }
   settings.strength_threshold = threshold;
   std::vector<Feature_polyline<>> polylines;
@@ -753,7 +754,7 @@ k1 k2 t1_x t1_y t1_z t2_x t2_y t2_z mean_curvature gaussian_curvature`` and, for
 ``b0 b1 b2 b3``. ``|k1| >= |k2|``; positive on convex bulges with outward normals.)doc";
 constexpr const char* field_doc =
     R"doc(field(vertices, triangles, *, rings=2, degree=3, base_scale="8l", fit_radius="3.5l",
-      curvature_threshold=1.0, residual_threshold=0.5, strength_threshold="1l", strength_noise_factor=3.0,
+      curvature_threshold=3.0, residual_threshold=0.5, strength_threshold="1l", strength_noise_factor=3.0,
       bend_threshold="0l", bend_noise_factor=0.0,
       literal_edge_threshold=0.0, constraint_weight=0.1, representation="line", solver="cg", threads=0)
 

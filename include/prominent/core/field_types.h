@@ -229,9 +229,10 @@ struct Field_settings {
   Length base_scale = Base_normals_settings{}.base_scale;
   /// R of the height image and step-edge fit, see `Relief_directions_settings::fit_radius`
   Length fit_radius = Relief_directions_settings{}.fit_radius;
-  /// c_kappa of Eq. 2 and 4: principal curvatures below c_kappa / l count as flat. The paper's 3 (a radius
-  /// of a third of an edge) would hold almost nowhere.
-  double curvature_threshold = 1.0;
+  /// c_kappa of Eq. 2 and 4: principal curvatures below c_kappa / l count as flat. The paper's 3, chosen
+  /// on reliefs with ridges and valleys (doc/method.md §6, benchmark/RESULTS-field.md §11): there the step
+  /// fit's direction is better than the principal one, and the step test finds the crests anyway.
+  double curvature_threshold = 3.0;
   /// the step-edge test of Eq. 4 passes below this relative residual eps_r in [0, 1] ...
   double residual_threshold = 0.5;
   /// ... and above this step strength (the height variation of the fitted step)
