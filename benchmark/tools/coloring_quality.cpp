@@ -350,7 +350,7 @@ int main(int argc, char** argv) {
   std::string radii_text = explored_radii_default, smoothing_text = explored_smoothing_default;
   double across = 0.5;
   CLI::App app{"Ranks colorings against the true relief curvature of synthetic reliefs (Markdown tables)."};
-  app.add_option("--set", set, "presets (the generator's three presets) or validation (its eight families)")
+  app.add_option("--set", set, "presets (the generator's three presets) or validation (its eleven families)")
       ->check(CLI::IsMember({"presets", "validation"}))
       ->capture_default_str();
   app.add_option("--seeds", seeds_text, "comma-separated seeds of the reliefs")->capture_default_str();
