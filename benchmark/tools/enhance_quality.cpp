@@ -8,11 +8,18 @@
 // sharp original. Prints Markdown tables.
 //   default mode: synthetic families x noise {0.15, 0.3, 0.5}, eroded families at noise {0.15, 0.3}, and the
 //                 denoising pairs found in --pairs (a directory with NAME_original.obj, NAME_noisy_*.obj);
-//   --sweep:      a coordinate sweep of the enhancement's parameters at noise 0.3 (plain and eroded).
+//   --sweep:      a coordinate sweep of the enhancement's parameters at noise 0.3 (plain and eroded);
+//   --set validation --seeds S1,S2 [--noise 0,0.15,0.3,0.5] (issue 11, item 5): the generator's validation
+//                 families (20k vertices unless --vertices) x noise x seeds; Taubin, Fleishman and bilateral
+//                 normal filtering (bilateral_normal_filter.h) tuned against the truth case by case, ours at
+//                 the defaults, the normal filter without and with the flow; also the flat roughness
+//                 (`Reference::flat_roughness`) of each and of the truth, the margins of ours over the best
+//                 tuned baseline, and a summary line per seed.
 // Exit codes: 0 done, 1 a computation failed, 2 bad arguments.
 
 #include <CLI/CLI.hpp>
 
+#include "bilateral_normal_filter.h"
 #include "denoise_reference.h"
 #include "prominent/enhance_relief.h"
 #include "prominent/internal/mesh_scale.h"
@@ -20,6 +27,7 @@
 #include "prominent/parameters.h"
 #include "relief_mesh.h"
 #include "synthetic/synthetic_relief.h"
+#include "tool_support.h"
 
 #include <CGAL/Polygon_mesh_processing/smooth_shape.h>
 
@@ -28,11 +36,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -97,10 +109,12 @@ struct Score {
   double normal = 0, distance = 0;
   std::string parameters;
   double seconds = 0;
+  double roughness = 0;  ///< flat roughness (degrees; `Reference::flat_roughness`)
 };
 
 Score score(const Case& c, const Mesh& mesh, std::string parameters) {
-  return Score{c.reference->normal_error(mesh), c.reference->distance_error(mesh), std::move(parameters), 0};
+  return Score{c.reference->normal_error(mesh), c.reference->distance_error(mesh), std::move(parameters), 0,
+               c.reference->flat_roughness(mesh)};
 }
 
 /// keeps the better of two scores by normal error.
@@ -328,6 +342,259 @@ void sweep(const std::vector<Case>& cases, int threads) {
   std::printf("\nbest: %s, mean normal error %.3f\n", best.describe().c_str(), best_error);
 }
 
+// The validation set (issue 11, item 5): the validation families of the generator x noise levels x seeds,
+// each scored against its clean truth. The baselines are tuned against the truth case by case (an oracle:
+// the parameters of their sweep with the lowest normal error; its distance and roughness are those of the
+// same parameters); ours run at the library's defaults.
+
+/// bilateral normal filtering's sweep (bilateral_normal_filter.h): range sigmas, the normal iterations
+/// (checkpoints of one run per sigma) and the vertex iterations (checkpoints of one fit); sigma_s is the
+/// mean centroid spacing.
+const std::vector<double> normal_filter_range_sigmas = {0.2, 0.35, 0.5};
+const std::vector<int> normal_filter_iterations = {2, 5, 10, 20};
+const std::vector<int> normal_filter_vertex_iterations = {10, 20};
+/// the flat roughness the issue accepts: at most this many times the truth's.
+constexpr double roughness_tolerance = 1.5;
+
+/// bilateral normal filtering (Zheng et al. 2011, local scheme, then Sun et al.'s vertex update), swept.
+Score best_bilateral_normal_filter(const Case& c) {
+  const prominent::benchmark::Bilateral_normal_filter filter(c.input);
+  const double sigma_s = filter.centroid_spacing();
+  Mesh mesh = c.input;
+  Score best;
+  for (double sigma_r : normal_filter_range_sigmas) {
+    std::vector<Eigen::Vector3d> normals = filter.input_normals();
+    int done = 0;
+    for (int iterations : normal_filter_iterations) {
+      for (; done < iterations; ++done) filter.filter_normals(normals, sigma_s, sigma_r);
+      std::vector<Eigen::Vector3d> x = filter.input_positions();
+      int fitted = 0;
+      for (int vertex_iterations : normal_filter_vertex_iterations) {
+        filter.fit_vertices(x, normals, vertex_iterations - fitted);
+        fitted = vertex_iterations;
+        for (auto v : mesh.vertices()) {
+          const Eigen::Vector3d& p = x[std::size_t(v)];
+          mesh.point(v) = Point(p.x(), p.y(), p.z());
+        }
+        char text[128];
+        std::snprintf(text, sizeof text, "sigma_r %g, %d normal it., %d vertex it.", sigma_r, iterations,
+                      vertex_iterations);
+        keep_best(best, score(c, mesh, text));
+      }
+    }
+  }
+  return best;
+}
+
+/// runs `enhance_relief` at the library's defaults (the full pipeline) on a copy of `c`'s input.
+Score run_defaults(const Case& c, int threads) {
+  Mesh mesh = c.input;
+  const auto start = std::chrono::steady_clock::now();
+  prominent::enhance_relief(mesh, np::number_of_threads(threads));
+  Score s = score(c, mesh, "defaults");
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
+
+Case validation_case(const std::string& family, double noise, std::uint64_t seed, std::size_t vertices) {
+  const synthetic::Relief relief =
+      synthetic::generate_relief(synthetic::validation_family(family, vertices, noise, seed));
+  Case c;
+  c.name = family;
+  c.input = with_positions(relief, relief.input_positions);
+  c.reference = std::make_unique<Reference>(with_positions(relief, relief.clean_positions));
+  c.l = prominent::internal::median_edge_length(c.input, c.input.points());
+  return c;
+}
+
+struct Validation_row {
+  std::string family;
+  std::uint64_t seed = 0;
+  double noise = 0;
+  double clean_roughness = 0;  ///< the flat roughness of the truth itself
+  Score input, taubin, fleishman, normal_filter, defaults, normals, normals_flow;
+  double seconds = 0;  ///< the whole case, baselines included
+};
+
+/// the baselines and ours, in column order.
+const std::array<std::pair<const char*, Score Validation_row::*>, 3> validation_baselines = {
+    {{"Taubin*", &Validation_row::taubin},
+     {"Fleishman*", &Validation_row::fleishman},
+     {"bilateral normal*", &Validation_row::normal_filter}}};
+const std::array<std::pair<const char*, Score Validation_row::*>, 3> validation_ours = {
+    {{"ours, defaults", &Validation_row::defaults},
+     {"normals, flow off", &Validation_row::normals},
+     {"normals + flow", &Validation_row::normals_flow}}};
+
+/// the best tuned baseline's value of `metric` on `r` (each baseline at its oracle parameters).
+double best_baseline(const Validation_row& r, double Score::*metric) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [name, member] : validation_baselines) best = std::min(best, (r.*member).*metric);
+  return best;
+}
+
+Validation_row evaluate_validation(const std::string& family, double noise, std::uint64_t seed,
+                                   std::size_t vertices, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  const Case c = validation_case(family, noise, seed, vertices);
+  Validation_row row;
+  row.family = family;
+  row.seed = seed;
+  row.noise = noise;
+  row.clean_roughness = c.reference->clean_flat_roughness();
+  row.input = score(c, c.input, "-");
+  row.taubin = best_taubin(c);
+  row.fleishman = best_fleishman(c, threads);
+  row.normal_filter = best_bilateral_normal_filter(c);
+  row.defaults = run_defaults(c, threads);
+  row.normals = run_normal_filter(c, false, threads);
+  row.normals_flow = run_normal_filter(c, true, threads);
+  row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(
+      stderr,
+      "enhance_quality: %s, seed %llu, noise %g: %.0f s; normal error best baseline %.2f, ours %.2f / "
+      "%.2f / %.2f\n",
+      family.c_str(), static_cast<unsigned long long>(seed), noise, row.seconds,
+      best_baseline(row, &Score::normal), row.defaults.normal, row.normals.normal, row.normals_flow.normal);
+  return row;
+}
+
+/// prints one metric's table of one seed: the methods, then each of ours minus the best tuned baseline.
+void print_validation_metric(const std::vector<Validation_row>& rows, const char* title,
+                             double Score::*metric, const char* value_format, const char* margin_format) {
+  std::printf("\n#### %s\n\n| family | noise | input |", title);
+  for (const auto& [name, member] : validation_baselines) std::printf(" %s |", name);
+  for (const auto& [name, member] : validation_ours) std::printf(" %s |", name);
+  for (const auto& [name, member] : validation_ours) std::printf(" margin: %s |", name);
+  std::printf("\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Validation_row& r : rows) {
+    std::printf("| %s | %.2f | ", r.family.c_str(), r.noise);
+    std::printf(value_format, r.input.*metric);
+    for (const auto& [name, member] : validation_baselines)
+      std::printf(" | "), std::printf(value_format, (r.*member).*metric);
+    for (const auto& [name, member] : validation_ours)
+      std::printf(" | "), std::printf(value_format, (r.*member).*metric);
+    const double best = best_baseline(r, metric);
+    for (const auto& [name, member] : validation_ours) {
+      const double margin = (r.*member).*metric - best;
+      std::printf(" | "), std::printf(margin_format, margin);
+      if (margin >= 0) std::printf(" **no**");
+    }
+    std::printf(" |\n");
+  }
+}
+
+/// prints the tables and the summary line of one seed's rows.
+void print_validation_seed(const std::vector<Validation_row>& rows, std::uint64_t seed, double seconds) {
+  std::printf("\n### Seed %llu\n", static_cast<unsigned long long>(seed));
+  print_validation_metric(rows, "Mean face-normal error (degrees)", &Score::normal, "%.2f", "%+.2f");
+  print_validation_metric(rows, "Mean vertex distance to the clean surface (mean edge lengths)",
+                          &Score::distance, "%.3f", "%+.3f");
+  std::printf(
+      "\n#### Flat roughness (degrees; ratio: ours over the truth's)\n\n| family | noise | truth | input |");
+  for (const auto& [name, member] : validation_baselines) std::printf(" %s |", name);
+  for (const auto& [name, member] : validation_ours) std::printf(" %s |", name);
+  for (const auto& [name, member] : validation_ours) std::printf(" ratio: %s |", name);
+  std::printf("\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Validation_row& r : rows) {
+    std::printf("| %s | %.2f | %.3f | %.3f |", r.family.c_str(), r.noise, r.clean_roughness,
+                r.input.roughness);
+    for (const auto& [name, member] : validation_baselines) std::printf(" %.3f |", (r.*member).roughness);
+    for (const auto& [name, member] : validation_ours) std::printf(" %.3f |", (r.*member).roughness);
+    for (const auto& [name, member] : validation_ours) {
+      const double ratio = (r.*member).roughness / r.clean_roughness;
+      std::printf(" %.1f%s |", ratio, ratio <= roughness_tolerance ? "" : " **no**");
+    }
+    std::printf("\n");
+  }
+  std::printf(
+      "\n#### The tuned baselines' parameters and ours' iterations and times\n\n| family | noise | Taubin* | "
+      "Fleishman* | bilateral normal* | normals: iterations (flow off / with flow) | time (s): defaults / "
+      "normals / normals + flow | case time (s) |\n|---|---|---|---|---|---|---|---|\n");
+  for (const Validation_row& r : rows)
+    std::printf("| %s | %.2f | %s | %s | %s | %s / %s | %.1f / %.1f / %.1f | %.0f |\n", r.family.c_str(),
+                r.noise, r.taubin.parameters.c_str(), r.fleishman.parameters.c_str(),
+                r.normal_filter.parameters.c_str(), r.normals.parameters.c_str(),
+                r.normals_flow.parameters.c_str(), r.defaults.seconds, r.normals.seconds,
+                r.normals_flow.seconds, r.seconds);
+  // the summary: on how many cases each of ours beats every tuned baseline
+  std::size_t noisy = 0;
+  for (const Validation_row& r : rows) noisy += r.noise > 0 ? 1 : 0;
+  std::printf("\n**Seed %llu summary** (%zu cases, %zu with noise > 0; %.0f s):",
+              static_cast<unsigned long long>(seed), rows.size(), noisy, seconds);
+  for (const auto& [name, member] : validation_ours) {
+    std::size_t both = 0, both_noisy = 0, normal = 0, distance = 0, smooth = 0;
+    double normal_margin = 0, distance_margin = 0;
+    for (const Validation_row& r : rows) {
+      const Score& s = r.*member;
+      const bool is_normal = s.normal < best_baseline(r, &Score::normal);
+      const bool is_distance = s.distance < best_baseline(r, &Score::distance);
+      normal += is_normal, distance += is_distance, both += is_normal && is_distance;
+      both_noisy += is_normal && is_distance && r.noise > 0;
+      smooth += s.roughness <= roughness_tolerance * r.clean_roughness;
+      normal_margin += (s.normal - best_baseline(r, &Score::normal)) / double(rows.size());
+      distance_margin += (s.distance - best_baseline(r, &Score::distance)) / double(rows.size());
+    }
+    std::printf(
+        " %s beats every tuned baseline on both metrics on **%zu of %zu** (%zu of %zu with noise > 0; normal "
+        "error alone %zu, distance alone %zu; mean margins %+.2f deg / %+.3f l), flat roughness within %.1fx "
+        "of the truth's on %zu;",
+        name, both, rows.size(), both_noisy, noisy, normal, distance, normal_margin, distance_margin,
+        roughness_tolerance, smooth);
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+/// returns the 1-minute load average (/proc/loadavg), or -1.
+double load_average() {
+  std::ifstream file("/proc/loadavg");
+  double load = -1;
+  file >> load;
+  return load;
+}
+
+/// runs the validation set: every family x noise level, one seed after the other.
+void run_validation(const std::vector<std::string>& families, const std::vector<std::uint64_t>& seeds,
+                    const std::vector<double>& noise_levels, std::size_t vertices, int threads,
+                    const std::string& command) {
+  char date[64];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  std::printf("### Enhancement on the validation set\n\n- command: `%s`\n", command.c_str());
+  std::printf("- machine: %u logical CPUs (nproc), %s; load average %.2f at the start; date %s\n",
+              std::thread::hardware_concurrency(), prominent::tools::cpu_model().c_str(), load_average(),
+              date);
+  std::printf(
+      "- %zu target vertices per mesh; scored against the clean truth: mean face-normal error (degrees), "
+      "mean "
+      "vertex distance to the clean surface (mean edge lengths of the clean mesh), flat roughness (mean "
+      "angle "
+      "between the normals of neighbouring faces over the edges whose two faces meet at under 1 degree in "
+      "the "
+      "truth; the truth's own in column `truth`). Baselines marked * are tuned against the truth case by "
+      "case "
+      "(an oracle: lowest normal error over the sweep; distance and roughness at those parameters): Taubin "
+      "lambda|mu (0.5 | -0.53, 1-50 iterations), Fleishman (sigma_c 0.75-3 l, 1-20 iterations), bilateral "
+      "normal filtering (Zheng et al. 2011, local scheme; sigma_s the mean centroid spacing, sigma_r 0.2 / "
+      "0.35 / 0.5, 2 / 5 / 10 / 20 normal iterations, 10 / 20 vertex iterations). Ours at the library's "
+      "defaults: `enhance_relief` (the full pipeline), `filter_kind = normals` with `flow_iterations = 0`, "
+      "and `filter_kind = normals` with the flow. Margin: ours minus the best tuned baseline of that metric "
+      "(negative: ours better; **no**: not better)\n",
+      vertices);
+  std::fflush(stdout);
+  for (std::uint64_t seed : seeds) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<Validation_row> rows;
+    for (const std::string& family : families)
+      for (double noise : noise_levels)
+        rows.push_back(evaluate_validation(family, noise, seed, vertices, threads));
+    print_validation_seed(rows, seed,
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::printf("\nload average %.2f at the end\n", load_average());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -337,7 +604,9 @@ int main(int argc, char** argv) {
   bool is_sweep = false;
   std::string pairs_directory;
   std::vector<std::string> families(family_names.begin(), family_names.end());
-  app.add_option("--vertices", vertices, "vertices of each synthetic relief")->capture_default_str();
+  app.add_option("--vertices", vertices,
+                 "vertices of each synthetic relief (--set validation: 20000 if not given)")
+      ->capture_default_str();
   app.add_option("--threads", threads, "threads (0: all)")->capture_default_str();
   app.add_option("--pairs", pairs_directory,
                  "directory of denoising pairs NAME_original.obj, NAME_noisy_*.obj");
@@ -346,10 +615,30 @@ int main(int argc, char** argv) {
   bool has_baselines = true;
   app.add_flag("!--no-baselines", has_baselines,
                "skip the swept baselines (Taubin, smooth_shape, Fleishman)");
-  CLI11_PARSE(app, argc, argv);
+  std::string set = "presets";
+  std::vector<std::uint64_t> seeds = {1};
+  std::vector<double> validation_noise = {0, 0.15, 0.3, 0.5};
+  app.add_option("--set", set,
+                 "presets: the preset families, eroded variants and --pairs; validation: the generator's "
+                 "validation families x --noise x --seeds against tuned baselines (issue 11)")
+      ->check(CLI::IsMember({"presets", "validation"}))
+      ->capture_default_str();
+  app.add_option("--seeds", seeds, "--set validation: comma-separated seeds of the reliefs")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--noise", validation_noise, "--set validation: comma-separated noise levels, in l")
+      ->delimiter(',')
+      ->capture_default_str();
+  if (const auto exit_code = prominent::tools::parse_arguments(app, argc, argv)) return *exit_code;
   try {
     const auto start = std::chrono::steady_clock::now();
-    if (is_sweep) {
+    if (set == "validation") {
+      std::string command;
+      for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+      if (app.count("--families") == 0) families = synthetic::validation_family_names();
+      if (app.count("--vertices") == 0) vertices = 20000;
+      run_validation(families, seeds, validation_noise, vertices, threads, command);
+    } else if (is_sweep) {
       std::vector<Case> cases;
       for (const std::string& family : families)
         for (bool is_eroded : {false, true})
