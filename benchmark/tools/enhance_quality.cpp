@@ -129,7 +129,7 @@ std::string format(const char* pattern, double a, double b = 0) {
 }
 
 /// Taubin lambda|mu smoothing with uniform weights; border vertices fixed.
-Score best_taubin(const Case& c) {
+Score best_taubin(const Case& c, const std::vector<int>& sweep = taubin_iterations) {
   Mesh mesh = c.input;
   const std::size_t n = mesh.number_of_vertices();
   std::vector<Eigen::Vector3d> x(n), delta(n);
@@ -149,7 +149,7 @@ Score best_taubin(const Case& c) {
   };
   Score best;
   int done = 0;
-  for (int iterations : taubin_iterations) {
+  for (int iterations : sweep) {
     for (; done < iterations; ++done) step(taubin_lambda), step(taubin_mu);
     for (auto v : mesh.vertices())
       mesh.point(v) = Point(x[std::size_t(v)].x(), x[std::size_t(v)].y(), x[std::size_t(v)].z());
@@ -347,29 +347,46 @@ void sweep(const std::vector<Case>& cases, int threads) {
 // the parameters of their sweep with the lowest normal error; its distance and roughness are those of the
 // same parameters); ours run at the library's defaults.
 
-/// bilateral normal filtering's sweep (bilateral_normal_filter.h): range sigmas, the normal iterations
-/// (checkpoints of one run per sigma) and the vertex iterations (checkpoints of one fit); sigma_s is the
-/// mean centroid spacing.
-const std::vector<double> normal_filter_range_sigmas = {0.2, 0.35, 0.5};
-const std::vector<int> normal_filter_iterations = {2, 5, 10, 20};
-const std::vector<int> normal_filter_vertex_iterations = {10, 20};
+/// The sweeps of the validation set's tuned baselines (Fleishman's is the presets' own).
+struct Validation_sweeps {
+  /// Taubin's iterations: the presets' sweep and longer, since its best on the presets was often its last
+  std::vector<int> taubin_iterations = {1, 2, 3, 5, 8, 12, 20, 30, 50, 80, 120, 200};
+  /// bilateral normal filtering (bilateral_normal_filter.h): range sigmas, the normal iterations
+  /// (checkpoints of one run per sigma) and the vertex iterations (checkpoints of one fit); sigma_s is the
+  /// mean centroid spacing
+  std::vector<double> normal_filter_range_sigmas = {0.2, 0.35, 0.5};
+  std::vector<int> normal_filter_iterations = {2, 5, 10, 20};
+  std::vector<int> normal_filter_vertex_iterations = {10, 20};
+};
+
+/// returns "a / b / c" of `values`.
+template <typename T>
+std::string join(const std::vector<T>& values) {
+  std::string text;
+  for (const T& value : values) {
+    char item[32];
+    std::snprintf(item, sizeof item, "%g", double(value));
+    text += (text.empty() ? "" : " / ") + std::string(item);
+  }
+  return text;
+}
 /// the flat roughness the issue accepts: at most this many times the truth's.
 constexpr double roughness_tolerance = 1.5;
 
 /// bilateral normal filtering (Zheng et al. 2011, local scheme, then Sun et al.'s vertex update), swept.
-Score best_bilateral_normal_filter(const Case& c) {
+Score best_bilateral_normal_filter(const Case& c, const Validation_sweeps& sweeps) {
   const prominent::benchmark::Bilateral_normal_filter filter(c.input);
   const double sigma_s = filter.centroid_spacing();
   Mesh mesh = c.input;
   Score best;
-  for (double sigma_r : normal_filter_range_sigmas) {
+  for (double sigma_r : sweeps.normal_filter_range_sigmas) {
     std::vector<Eigen::Vector3d> normals = filter.input_normals();
     int done = 0;
-    for (int iterations : normal_filter_iterations) {
+    for (int iterations : sweeps.normal_filter_iterations) {
       for (; done < iterations; ++done) filter.filter_normals(normals, sigma_s, sigma_r);
       std::vector<Eigen::Vector3d> x = filter.input_positions();
       int fitted = 0;
-      for (int vertex_iterations : normal_filter_vertex_iterations) {
+      for (int vertex_iterations : sweeps.normal_filter_vertex_iterations) {
         filter.fit_vertices(x, normals, vertex_iterations - fitted);
         fitted = vertex_iterations;
         for (auto v : mesh.vertices()) {
@@ -434,7 +451,7 @@ double best_baseline(const Validation_row& r, double Score::*metric) {
 }
 
 Validation_row evaluate_validation(const std::string& family, double noise, std::uint64_t seed,
-                                   std::size_t vertices, int threads) {
+                                   std::size_t vertices, int threads, const Validation_sweeps& sweeps) {
   const auto start = std::chrono::steady_clock::now();
   const Case c = validation_case(family, noise, seed, vertices);
   Validation_row row;
@@ -443,9 +460,9 @@ Validation_row evaluate_validation(const std::string& family, double noise, std:
   row.noise = noise;
   row.clean_roughness = c.reference->clean_flat_roughness();
   row.input = score(c, c.input, "-");
-  row.taubin = best_taubin(c);
+  row.taubin = best_taubin(c, sweeps.taubin_iterations);
   row.fleishman = best_fleishman(c, threads);
-  row.normal_filter = best_bilateral_normal_filter(c);
+  row.normal_filter = best_bilateral_normal_filter(c, sweeps);
   row.defaults = run_defaults(c, threads);
   row.normals = run_normal_filter(c, false, threads);
   row.normals_flow = run_normal_filter(c, true, threads);
@@ -557,7 +574,7 @@ double load_average() {
 /// runs the validation set: every family x noise level, one seed after the other.
 void run_validation(const std::vector<std::string>& families, const std::vector<std::uint64_t>& seeds,
                     const std::vector<double>& noise_levels, std::size_t vertices, int threads,
-                    const std::string& command) {
+                    const Validation_sweeps& sweeps, const std::string& command) {
   char date[64];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
@@ -575,20 +592,27 @@ void run_validation(const std::vector<std::string>& families, const std::vector<
       "truth; the truth's own in column `truth`). Baselines marked * are tuned against the truth case by "
       "case "
       "(an oracle: lowest normal error over the sweep; distance and roughness at those parameters): Taubin "
-      "lambda|mu (0.5 | -0.53, 1-50 iterations), Fleishman (sigma_c 0.75-3 l, 1-20 iterations), bilateral "
-      "normal filtering (Zheng et al. 2011, local scheme; sigma_s the mean centroid spacing, sigma_r 0.2 / "
-      "0.35 / 0.5, 2 / 5 / 10 / 20 normal iterations, 10 / 20 vertex iterations). Ours at the library's "
-      "defaults: `enhance_relief` (the full pipeline), `filter_kind = normals` with `flow_iterations = 0`, "
-      "and `filter_kind = normals` with the flow. Margin: ours minus the best tuned baseline of that metric "
-      "(negative: ours better; **no**: not better)\n",
-      vertices);
+      "lambda|mu (0.5 | -0.53, uniform weights, border fixed; %s iterations), Fleishman (the published "
+      "filter, "
+      "safety check on; sigma_c %s l x %s iterations), bilateral normal filtering (Zheng et al. 2011, local "
+      "scheme, then Sun et al. 2007's vertex update, border fixed; sigma_s the mean centroid spacing, "
+      "sigma_r "
+      "%s, %s normal iterations, %s vertex iterations). Ours at the library's defaults: `enhance_relief` "
+      "(the "
+      "full pipeline), `filter_kind = normals` with `flow_iterations = 0`, and `filter_kind = normals` with "
+      "the flow. Margin: ours minus the best tuned baseline of that metric (negative: ours better; **no**: "
+      "not "
+      "better)\n",
+      vertices, join(sweeps.taubin_iterations).c_str(), join(fleishman_scales).c_str(),
+      join(fleishman_iterations).c_str(), join(sweeps.normal_filter_range_sigmas).c_str(),
+      join(sweeps.normal_filter_iterations).c_str(), join(sweeps.normal_filter_vertex_iterations).c_str());
   std::fflush(stdout);
   for (std::uint64_t seed : seeds) {
     const auto start = std::chrono::steady_clock::now();
     std::vector<Validation_row> rows;
     for (const std::string& family : families)
       for (double noise : noise_levels)
-        rows.push_back(evaluate_validation(family, noise, seed, vertices, threads));
+        rows.push_back(evaluate_validation(family, noise, seed, vertices, threads, sweeps));
     print_validation_seed(rows, seed,
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
@@ -610,7 +634,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "threads (0: all)")->capture_default_str();
   app.add_option("--pairs", pairs_directory,
                  "directory of denoising pairs NAME_original.obj, NAME_noisy_*.obj");
-  app.add_option("--families", families, "synthetic families")->capture_default_str();
+  app.add_option("--families", families, "synthetic families")->delimiter(',')->capture_default_str();
   app.add_flag("--sweep", is_sweep, "sweep the enhancement's parameters instead");
   bool has_baselines = true;
   app.add_flag("!--no-baselines", has_baselines,
@@ -629,6 +653,22 @@ int main(int argc, char** argv) {
   app.add_option("--noise", validation_noise, "--set validation: comma-separated noise levels, in l")
       ->delimiter(',')
       ->capture_default_str();
+  Validation_sweeps sweeps;
+  app.add_option("--taubin-iterations", sweeps.taubin_iterations, "--set validation: Taubin's sweep")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--normal-filter-sigmas", sweeps.normal_filter_range_sigmas,
+                 "--set validation: bilateral normal filtering's range sigmas")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--normal-filter-iterations", sweeps.normal_filter_iterations,
+                 "--set validation: bilateral normal filtering's normal iterations (increasing)")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--normal-filter-vertex-iterations", sweeps.normal_filter_vertex_iterations,
+                 "--set validation: its vertex iterations (increasing)")
+      ->delimiter(',')
+      ->capture_default_str();
   if (const auto exit_code = prominent::tools::parse_arguments(app, argc, argv)) return *exit_code;
   try {
     const auto start = std::chrono::steady_clock::now();
@@ -637,7 +677,7 @@ int main(int argc, char** argv) {
       for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
       if (app.count("--families") == 0) families = synthetic::validation_family_names();
       if (app.count("--vertices") == 0) vertices = 20000;
-      run_validation(families, seeds, validation_noise, vertices, threads, command);
+      run_validation(families, seeds, validation_noise, vertices, threads, sweeps, command);
     } else if (is_sweep) {
       std::vector<Case> cases;
       for (const std::string& family : families)
