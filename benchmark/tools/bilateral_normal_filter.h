@@ -5,8 +5,8 @@
 // feature-preserving mesh denoising" (IEEE TVCG 2007).
 //
 // Normal stage: the face normals are filtered on the input's geometry (its face centroids c and areas A
-// stay those of the input), each iteration replacing every normal by the normalised sum over the faces j
-// sharing a vertex with face i (i included) of
+// stay those of the input), each iteration replacing every normal by the normalised sum over the other
+// faces j sharing a vertex with face i (the face's own normal is not in the sum) of
 //     A_j exp(-|c_i - c_j|^2 / (2 sigma_s^2)) exp(-|n_i - n_j|^2 / (2 sigma_r^2)) n_j,
 // with the previous iteration's normals; sigma_s is the mean distance between the centroids of faces
 // sharing an edge. Vertex stage: each free vertex x moves by the mean over its faces f of
@@ -58,7 +58,8 @@ class Bilateral_normal_filter {
       for (std::size_t v : triangles_[f])
         list.insert(list.end(), vertex_faces_[v].begin(), vertex_faces_[v].end());
       std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());  // keeps f itself
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      list.erase(std::find(list.begin(), list.end(), f));  // N_i: the others
     }
     centroids_.resize(m);
     areas_.resize(m);
