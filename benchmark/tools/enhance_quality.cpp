@@ -571,6 +571,56 @@ double load_average() {
   return load;
 }
 
+/// returns the noisy meshes of the pairs in `directory` (NAME_noisy_*.obj), sorted.
+std::vector<std::filesystem::path> noisy_pair_files(const std::string& directory) {
+  std::vector<std::filesystem::path> noisy;
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
+    if (entry.path().filename().string().find("_noisy_") != std::string::npos) noisy.push_back(entry.path());
+  std::sort(noisy.begin(), noisy.end());
+  return noisy;
+}
+
+/// returns the case of the noisy mesh `path` and its NAME_original.obj beside it.
+Case pair_case(const std::filesystem::path& path) {
+  const std::string file = path.filename().string();
+  const std::string stem = file.substr(0, file.find("_noisy_"));
+  Case c;
+  c.name = file;
+  Mesh clean;
+  const io::Read_report noisy_report = io::read_mesh(path.string(), c.input);
+  const io::Read_report clean_report =
+      io::read_mesh((path.parent_path() / (stem + "_original.obj")).string(), clean);
+  if (!noisy_report.vertex_order_preserved || !clean_report.vertex_order_preserved ||
+      clean.number_of_faces() != c.input.number_of_faces())
+    throw std::runtime_error(file + ": the pair does not correspond vertex by vertex");
+  c.reference = std::make_unique<Reference>(std::move(clean));
+  c.l = prominent::internal::median_edge_length(c.input, c.input.points());
+  return c;
+}
+
+/// the check of the bilateral normal filtering baseline: on each pair of `directory`, at the defaults of
+/// the peer code the table quotes (sigma_r 0.35, 20 normal iterations, 10 vertex iterations, sigma_s
+/// the mean centroid spacing), and at its best over the validation sweep.
+void check_normal_filter(const std::string& directory, const Validation_sweeps& sweeps) {
+  std::printf(
+      "| pair | bilateral normal filtering, sigma_r 0.35, 20 normal it., 10 vertex it.: normal error (deg) / "
+      "distance (l) | best of the validation sweep | its parameters |\n|---|---|---|---|\n");
+  for (const auto& path : noisy_pair_files(directory)) {
+    const Case c = pair_case(path);
+    const prominent::benchmark::Bilateral_normal_filter filter(c.input);
+    std::vector<Eigen::Vector3d> normals = filter.input_normals(), x = filter.input_positions();
+    for (int k = 0; k < 20; ++k) filter.filter_normals(normals, filter.centroid_spacing(), 0.35);
+    filter.fit_vertices(x, normals, 10);
+    Mesh mesh = c.input;
+    for (auto v : mesh.vertices())
+      mesh.point(v) = Point(x[std::size_t(v)].x(), x[std::size_t(v)].y(), x[std::size_t(v)].z());
+    const Score defaults = score(c, mesh, "");
+    const Score best = best_bilateral_normal_filter(c, sweeps);
+    std::printf("| %s | %.2f / %.4f | %.2f / %.4f | %s |\n", c.name.c_str(), defaults.normal,
+                defaults.distance, best.normal, best.distance, best.parameters.c_str());
+  }
+}
+
 /// runs the validation set: every family x noise level, one seed after the other.
 void run_validation(const std::vector<std::string>& families, const std::vector<std::uint64_t>& seeds,
                     const std::vector<double>& noise_levels, std::size_t vertices, int threads,
@@ -669,10 +719,17 @@ int main(int argc, char** argv) {
                  "--set validation: its vertex iterations (increasing)")
       ->delimiter(',')
       ->capture_default_str();
+  bool is_check_normal_filter = false;
+  app.add_flag("--check-normal-filter", is_check_normal_filter,
+               "instead: the bilateral normal filtering baseline on the --pairs, at the peer code's defaults "
+               "and at its best of the validation sweep");
   if (const auto exit_code = prominent::tools::parse_arguments(app, argc, argv)) return *exit_code;
   try {
     const auto start = std::chrono::steady_clock::now();
-    if (set == "validation") {
+    if (is_check_normal_filter) {
+      if (pairs_directory.empty()) throw std::runtime_error("--check-normal-filter needs --pairs");
+      check_normal_filter(pairs_directory, sweeps);
+    } else if (set == "validation") {
       std::string command;
       for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
       if (app.count("--families") == 0) families = synthetic::validation_family_names();
@@ -694,27 +751,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s done\n", family.c_str());
       }
       if (!pairs_directory.empty()) {
-        std::vector<std::filesystem::path> noisy;
-        for (const auto& entry : std::filesystem::directory_iterator(pairs_directory))
-          if (entry.path().filename().string().find("_noisy_") != std::string::npos)
-            noisy.push_back(entry.path());
-        std::sort(noisy.begin(), noisy.end());
-        for (const auto& path : noisy) {
-          const std::string file = path.filename().string();
-          const std::string stem = file.substr(0, file.find("_noisy_"));
-          Case c;
-          c.name = file;
-          Mesh clean;
-          const io::Read_report noisy_report = io::read_mesh(path.string(), c.input);
-          const io::Read_report clean_report =
-              io::read_mesh((path.parent_path() / (stem + "_original.obj")).string(), clean);
-          if (!noisy_report.vertex_order_preserved || !clean_report.vertex_order_preserved ||
-              clean.number_of_faces() != c.input.number_of_faces())
-            throw std::runtime_error(file + ": the pair does not correspond vertex by vertex");
-          c.reference = std::make_unique<Reference>(std::move(clean));
-          c.l = prominent::internal::median_edge_length(c.input, c.input.points());
-          rows.push_back(evaluate(c, threads, has_baselines));
-          std::fprintf(stderr, "%s done\n", file.c_str());
+        for (const auto& path : noisy_pair_files(pairs_directory)) {
+          rows.push_back(evaluate(pair_case(path), threads, has_baselines));
+          std::fprintf(stderr, "%s done\n", path.filename().string().c_str());
         }
       }
       print_tables(rows);
