@@ -14,7 +14,10 @@
 //                 normal filtering (bilateral_normal_filter.h) tuned against the truth case by case, ours at
 //                 the defaults, the normal filter without and with the flow; also the flat roughness
 //                 (`Reference::flat_roughness`) of each and of the truth, the margins of ours over the best
-//                 tuned baseline, and a summary line per seed.
+//                 tuned baseline, and a summary line per seed (the sweeps: --taubin-iterations,
+//                 --normal-filter-sigmas, --normal-filter-iterations, --normal-filter-vertex-iterations);
+//   --check-normal-filter --pairs DIR: the bilateral normal filtering baseline on the pairs, at the peer
+//                 code's defaults and at its best of the validation sweep.
 // Exit codes: 0 done, 1 a computation failed, 2 bad arguments.
 
 #include <CLI/CLI.hpp>
