@@ -7,6 +7,7 @@
 #include <prominent/io/mesh_report.h>
 
 #include "io/atomic_file.h"
+#include "io/polygon_soup.h"
 
 #include "support/test_files.h"
 #include "support/test_meshes.h"
@@ -422,10 +423,11 @@ TEST(MeshIo, AsciiPlyColoursOutOfRangeAreClampedAndEmptyElementsSkipped) {
 }
 
 TEST(MeshIo, VertexOfVeryHighDegreeIsReadWithoutQuadraticCost) {
-  // A disk of 20,000 triangles around one vertex: the fan test was quadratic in the degree (4e8
-  // comparisons here); it sorts now. The disk is a valid mesh, read as it is. (Reading is still quadratic
-  // in the degree somewhere after the fan test: 200,000 triangles take ~70 s.)
-  constexpr std::size_t rim = 20000;
+  // A disk of 200,000 triangles around one vertex. The fan test was quadratic in the degree (4e10
+  // comparisons here) and so was CGAL's polygon_soup_to_polygon_mesh, which looks for each new edge around
+  // its vertex (~70 s for this disk); both are linear now (the read takes a fraction of a second). The disk
+  // is a valid mesh, read as it is.
+  constexpr std::size_t rim = 200000;
   std::string off = "OFF\n" + std::to_string(rim + 1) + " " + std::to_string(rim) + " 0\n0 0 0\n";
   for (std::size_t k = 0; k < rim; ++k) {
     const double angle = 2 * M_PI * double(k) / double(rim);
@@ -442,6 +444,120 @@ TEST(MeshIo, VertexOfVeryHighDegreeIsReadWithoutQuadraticCost) {
   EXPECT_EQ(mesh.number_of_vertices(), rim + 1);
   EXPECT_EQ(mesh.number_of_faces(), rim);
   EXPECT_EQ(mesh.degree(Mesh::Vertex_index(0)), rim);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+}
+
+/// returns the number of differences between the connectivity (and points) of `a` and `b`, index for index.
+std::size_t count_differences(const Mesh& a, const Mesh& b) {
+  if (a.number_of_vertices() != b.number_of_vertices() ||
+      a.number_of_halfedges() != b.number_of_halfedges() || a.number_of_faces() != b.number_of_faces())
+    return std::numeric_limits<std::size_t>::max();
+  std::size_t differences = 0;
+  for (const auto v : a.vertices())
+    differences += (a.point(v) != b.point(v)) + (a.halfedge(v) != b.halfedge(v));
+  for (const auto h : a.halfedges())
+    differences += (a.target(h) != b.target(h)) + (a.next(h) != b.next(h)) + (a.prev(h) != b.prev(h)) +
+                   (a.face(h) != b.face(h));
+  for (const auto f : a.faces()) differences += a.halfedge(f) != b.halfedge(f);
+  return differences;
+}
+
+/// expects `make_polygon_mesh` to make CGAL's mesh of the valid soup (`points`, `polygons`), also from
+/// the triangle array when every polygon is a triangle.
+void expect_cgal_mesh(const std::vector<Point_3>& points,
+                      const std::vector<std::vector<std::size_t>>& polygons) {
+  ASSERT_TRUE(CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons));
+  Mesh expected, made;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, expected);
+  prominent::io::internal::make_polygon_mesh(points, polygons, made);
+  EXPECT_EQ(count_differences(expected, made), 0u);
+  if (!std::all_of(polygons.begin(), polygons.end(), [](const auto& p) { return p.size() == 3; })) return;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  for (const auto& p : polygons) triangles.push_back({p[0], p[1], p[2]});
+  prominent::io::internal::make_polygon_mesh(points, triangles, made);
+  EXPECT_EQ(count_differences(expected, made), 0u);
+}
+
+TEST(MeshIo, LinearMeshBuildingMakesCgalsMeshIndexForIndex) {
+  // read_mesh builds its meshes with make_polygon_mesh instead of polygon_soup_to_polygon_mesh (quadratic
+  // in a vertex's degree): the same vertex, halfedge and face indices and the same links, so that every
+  // output is unchanged. Polygons in a shuffled order make add_face join separate fans around a vertex.
+  using prominent::test::Soup;
+  std::mt19937 random(16);
+  const auto check = [&](const std::vector<Point_3>& points, std::vector<std::vector<std::size_t>> polygons) {
+    expect_cgal_mesh(points, polygons);
+    for (int shuffle = 0; shuffle < 3; ++shuffle) {
+      std::shuffle(polygons.begin(), polygons.end(), random);
+      expect_cgal_mesh(points, polygons);
+    }
+  };
+  const auto from = [](const Soup& soup, std::vector<Point_3>& points) {
+    points.clear();
+    for (const auto& p : soup.points) points.emplace_back(p.x(), p.y(), p.z());
+    std::vector<std::vector<std::size_t>> polygons;
+    for (const auto& t : soup.triangles) polygons.push_back({t[0], t[1], t[2]});
+    return polygons;
+  };
+  std::vector<Point_3> points;
+  {
+    SCOPED_TRACE("closed sphere");
+    const auto polygons = from(prominent::test::make_sphere(1., 3), points);
+    check(points, polygons);
+  }
+  {
+    SCOPED_TRACE("open height field, with an isolated point");
+    auto polygons =
+        from(prominent::test::make_height_field(30, 0.2, 5, [](double, double) { return 0.; }), points);
+    points.emplace_back(100, 100, 100);
+    check(points, polygons);
+  }
+  {
+    SCOPED_TRACE("two components and a fan of 2000 triangles");
+    auto polygons = from(prominent::test::make_sphere(1., 1), points);
+    const std::size_t centre = points.size(), rim = 2000;
+    points.emplace_back(5, 0, 0);
+    for (std::size_t k = 0; k < rim; ++k)
+      points.emplace_back(5 + std::cos(2 * M_PI * double(k) / rim), std::sin(2 * M_PI * double(k) / rim), 0);
+    for (std::size_t k = 0; k < rim; ++k)
+      polygons.push_back({centre, centre + 1 + k, centre + 1 + (k + 1) % rim});
+    check(points, polygons);
+  }
+  {
+    SCOPED_TRACE("triangles, quads, pentagons and hexagons");
+    constexpr std::size_t n = 12;
+    points.clear();
+    for (std::size_t j = 0; j <= n; ++j)
+      for (std::size_t i = 0; i <= n; ++i) points.emplace_back(double(i), double(j), 0);
+    std::vector<std::vector<std::size_t>> polygons;
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t i = 0; i < n; i += 2) {
+        const std::size_t a = j * (n + 1) + i;
+        // over two cells of the grid: a hexagon, a pentagon and a triangle, or two quads
+        if ((i + j) % 4 == 0) {
+          polygons.push_back({a, a + 1, a + 2, a + n + 3, a + n + 2, a + n + 1});
+        } else if ((i + j) % 4 == 2) {
+          polygons.push_back({a, a + 1, a + 2, a + n + 3, a + n + 2});
+          polygons.push_back({a, a + n + 2, a + n + 1});
+        } else {
+          polygons.push_back({a, a + 1, a + n + 2, a + n + 1});
+          polygons.push_back({a + 1, a + 2, a + n + 3, a + n + 2});
+        }
+      }
+    check(points, polygons);
+  }
+  for (const std::string name : {"octahedron.off", "cube_quads.off", "bowtie_nonmanifold.off"}) {
+    SCOPED_TRACE(name);
+    const prominent::io::internal::Polygon_soup soup =
+        prominent::io::internal::read_polygon_soup(data_dir + "/" + name);
+    points = soup.points;
+    std::vector<std::vector<std::size_t>> polygons;
+    for (std::size_t f = 0; f < soup.number_of_polygons(); ++f)
+      polygons.emplace_back(soup.indices.begin() + std::ptrdiff_t(soup.offsets[f]),
+                            soup.indices.begin() + std::ptrdiff_t(soup.offsets[f + 1]));
+    if (!prominent::io::internal::is_polygon_mesh(soup))
+      prominent::io::internal::repair_and_orient(points, polygons);
+    check(points, polygons);
+  }
 }
 
 TEST(MeshIo, SelfOverlappingPolygonsFoundByFuzzingGiveAValidMeshOrAMessage) {

@@ -93,8 +93,7 @@ bool is_simple_face(Mesh::Face_index f, const Mesh& mesh) {
 template <typename PolygonRange>
 std::size_t build_triangulated(const std::string& path, const std::vector<Point_3>& points,
                                const PolygonRange& polygons, Mesh& mesh) {
-  mesh.clear();
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  make_polygon_mesh(points, polygons, mesh);  // polygon_soup_to_polygon_mesh's mesh, in linear time
   const std::size_t non_triangles = count_non_triangles(polygons);
   if (non_triangles == 0) return 0;
   const auto failed = [&] {

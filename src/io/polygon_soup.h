@@ -7,6 +7,7 @@
 
 #include <prominent/io/mesh_io.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <set>
@@ -112,6 +113,15 @@ std::size_t count_non_manifold_vertices(const Polygon_soup& soup);
 /// returns what `CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh` returns, in linear time
 /// after a sort.
 bool is_polygon_mesh(const Polygon_soup& soup);
+
+/// builds `mesh` from polygons that form a valid polygon mesh (`is_polygon_mesh`, or CGAL's
+/// `is_polygon_soup_a_polygon_mesh`): the mesh `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh`
+/// makes, with the same indices and links, in time linear in the number of corners (CGAL's is quadratic in
+/// the degree of a vertex).
+void make_polygon_mesh(const std::vector<Point_3>& points,
+                       const std::vector<std::array<std::size_t, 3>>& triangles, Mesh& mesh);
+void make_polygon_mesh(const std::vector<Point_3>& points,
+                       const std::vector<std::vector<std::size_t>>& polygons, Mesh& mesh);
 
 /// What the repair of a soup changed, one count per step of CGAL's `repair_polygon_soup` and
 /// `orient_polygon_soup`.
