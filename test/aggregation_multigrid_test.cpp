@@ -173,4 +173,45 @@ TEST(AggregationMultigrid, ResultDoesNotDependOnThreadCount) {
   EXPECT_EQ((parallel - sequential).cwiseAbs().maxCoeff(), 0.);
 }
 
+TEST(AggregationMultigrid, AVertexOfVeryHighDegreeKeepsTheCoarseLevelsSparse) {
+  // The connection Laplacian of a disk of 20,000 triangles around one vertex: the centre's row has 20,000
+  // entries. Smoothed, its prolongator row reached every aggregate and the coarse levels were dense: the
+  // operators held 500 times the entries of the fine one, and this test took 233 s and 5.3 GB (`prominent
+  // field` on such a disk: 3.4 GB). Unsmoothed, the levels stay sparse, and the solution is the direct one.
+  constexpr int rim = 20000;
+  std::mt19937 random(10);
+  std::uniform_real_distribution<double> weight(0.2, 2.), angle(-M_PI, M_PI);
+  std::vector<double> potential(rim + 1);
+  for (double& phi : potential) phi = angle(random);
+  std::vector<Eigen::Triplet<Complex>> entries;
+  std::vector<double> diagonal(rim + 1, 0.);
+  const auto connect = [&](int i, int j, double w) {
+    const double theta = potential[std::size_t(j)] - potential[std::size_t(i)];
+    entries.emplace_back(i, j, -w * std::polar(1., theta));
+    entries.emplace_back(j, i, -w * std::polar(1., -theta));
+    diagonal[std::size_t(i)] += w, diagonal[std::size_t(j)] += w;
+  };
+  for (int k = 0; k < rim; ++k) {
+    connect(0, 1 + k, weight(random));
+    connect(1 + k, 1 + (k + 1) % rim, 100 * weight(random));  // rim edges: large cotangent weights
+  }
+  diagonal[1] += 1;  // a Dirichlet-like term: definite
+  for (int i = 0; i <= rim; ++i) entries.emplace_back(i, i, diagonal[std::size_t(i)]);
+  Complex_matrix a(rim + 1, rim + 1);
+  a.setFromTriplets(entries.begin(), entries.end());
+  const Complex_vector b = make_random_vector(a.rows(), 11);
+  Eigen::SimplicialLDLT<Complex_matrix> direct(a);
+  ASSERT_EQ(direct.info(), Eigen::Success);
+  const Complex_vector expected = direct.solve(b);
+
+  Multigrid_cg<Complex_matrix> cg(a);
+  ASSERT_EQ(cg.info(), Eigen::Success);
+  EXPECT_GE(cg.preconditioner().number_of_levels(), 2u);
+  EXPECT_LT(cg.preconditioner().operator_complexity(), 3.);
+  cg.setTolerance(tight_residual);
+  const Complex_vector z = cg.solveWithGuess(b, Complex_vector::Zero(a.rows()));
+  EXPECT_EQ(cg.info(), Eigen::Success);
+  EXPECT_LT((z - expected).norm(), solution_tolerance * expected.norm());
+}
+
 }  // namespace

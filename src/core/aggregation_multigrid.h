@@ -53,6 +53,15 @@ constexpr double multigrid_prolongator_damping = 4. / 3.;
 constexpr Eigen::Index multigrid_block_size = 4096;
 /// relative diagonal shift of the coarsest factorisation, so a semi-definite operator factorises.
 constexpr double multigrid_coarsest_shift = 1e-12;
+/// a row with more entries than this, and than `multigrid_dense_row_factor` times the mean of its level,
+/// is dense: a vertex of very high degree, such as the centre of a disk of triangles around one vertex.
+/// Smoothed, its prolongator row would reach every aggregate around it and the Galerkin products would
+/// couple them all: dense coarse levels (a 20,000-triangle disk: 500 times the fine operator's entries,
+/// 3.4 GB in `prominent field`). Such a row keeps its tentative entry, unsmoothed. On meshes the longest
+/// rows stay within a few times the mean at every level (1M-vertex relief: 9 to 94 entries, 1.4 to 1.7
+/// times the mean): nothing changes there.
+constexpr int multigrid_dense_row_length = 1000;
+constexpr double multigrid_dense_row_factor = 20;
 
 /// calls `body(begin, end)` on the fixed blocks of [0, n), in parallel.
 template <typename Body>
@@ -431,9 +440,11 @@ class Aggregation_multigrid {
       if (aggregate[i] >= 0) phase[i] /= std::sqrt(RealScalar(sizes[aggregate[i]]));
     const RealScalar omega =
         RealScalar(multigrid_prolongator_damping) / std::max(spectral_bound, RealScalar(1));
+    const double dense_length = std::max(double(multigrid_dense_row_length),
+                                         multigrid_dense_row_factor * double(a.nonzeros()) / double(n));
     return assemble_rows(n, count, [&](Eigen::Index i, auto& add) {
       if (aggregate[i] >= 0) add(aggregate[i], phase[i]);
-      if (!(diagonal[i] > 0)) return;
+      if (!(diagonal[i] > 0) || double(a.outer[i + 1] - a.outer[i]) > dense_length) return;
       const RealScalar scale = omega / diagonal[i];
       for (int k = a.outer[i]; k < a.outer[i + 1]; ++k)
         if (aggregate[a.inner[k]] >= 0) add(aggregate[a.inner[k]], -scale * a.value(k) * phase[a.inner[k]]);
