@@ -839,4 +839,111 @@ TEST(Cli, RefusesARunEstimatedNotToFitInMemoryWithTheEstimateAndTheWayOut) {
       << refused.err;
 }
 
+TEST(Cli, EveryCommandThatReadsAMeshIsRefusedBeforeReadingWhenItDoesNotFit) {
+  // --max-memory 1K: every estimate is larger; the refusal comes before the mesh is read (the message is
+  // that of the declared size check) and nothing is written.
+  Temporary_directory directory;
+  const std::string input = directory.file("sphere.ply");
+  prominent::io::write_mesh(
+      input, prominent::test::build_mesh<prominent::io::Mesh>(prominent::test::make_sphere(1, 3)));
+  const std::vector<std::pair<std::string, std::string>> commands{{"info", ""},
+                                                                  {"curvature", ".ply"},
+                                                                  {"field", ".ply"},
+                                                                  {"enhance", ".ply"},
+                                                                  {"color", ".ply"},
+                                                                  {"render", ".png"},
+                                                                  {"compare", ".png"},
+                                                                  {"curves", ".svg"},
+                                                                  {"plate", ".pdf"},
+                                                                  {"view", ".html"},
+                                                                  {"sheet --kind directions", ".png"},
+                                                                  {"sheet --kind enhancement", ".png"},
+                                                                  {"sheet --kind bilateral", ".png"},
+                                                                  {"sheet --kind colorings", ".png"}};
+  for (const auto& [command, extension] : commands) {
+    SCOPED_TRACE(command);
+    const std::string output = directory.file("out" + extension);
+    const Cli_run run = directory.run(command + " " + quote(input) +
+                                      (extension.empty() ? "" : " -o " + quote(output)) + " --max-memory 1K");
+    if (run.err.find("no cairo") != std::string::npos || run.err.find("no three.js") != std::string::npos)
+      continue;  // a build without the library: refused for that reason
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_EQ(run.err.rfind("prominent: error: " + input + ": not started: `prominent " + command +
+                                "` on 642 " + "vertices needs about ",
+                            0),
+              0u)
+        << run.err;
+    EXPECT_NE(run.err.find("but the limit is 1 KB (--max-memory); decimate the mesh to at most 0 vertices"),
+              std::string::npos)
+        << run.err;
+    EXPECT_EQ(run.out, "");
+    if (!extension.empty()) {
+      EXPECT_FALSE(fs::exists(output));
+    }
+  }
+}
+
+TEST(Cli, BatchIsRefusedWhenTheMeshesRunAtOnceDoNotFitAndEachJobChecksItsMesh) {
+  Temporary_directory directory;
+  const std::string meshes = directory.file("meshes"), output = directory.file("out");
+  fs::create_directories(meshes);
+  const auto sphere = prominent::test::build_mesh<prominent::io::Mesh>(prominent::test::make_sphere(1, 3));
+  prominent::io::write_mesh(meshes + "/a.ply", sphere);
+  prominent::io::write_mesh(meshes + "/b.ply", sphere);
+  // one mesh alone does not fit: nothing is read, no output directory
+  Cli_run run = directory.run("batch " + quote(meshes) + " -o " + quote(output) + " --max-memory 1K");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err.rfind("prominent: error: batch: not started: " + meshes + "/a.ply (642 vertices) alone " +
+                              "needs about ",
+                          0),
+            0u)
+      << run.err;
+  EXPECT_NE(run.err.find("(`prominent info`'s report and `prominent field`), but the limit is 1 KB "
+                         "(--max-memory); decimate it to at most 0 vertices or leave it out"),
+            std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(output));
+  // a sheet's figure is that of its kind
+  run = directory.run("batch " + quote(meshes) + " -o " + quote(output) +
+                      " --command 'sheet --kind colorings' --max-memory 1K");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("(`prominent info`'s report and `prominent sheet --kind colorings`)"),
+            std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(output));
+  // each job of `prominent field` on 642 vertices: about 63.9 MB (field's figure, above info's); two at once
+  // do not fit in 100 MB, one does
+  run = directory.run("batch " + quote(meshes) + " -o " + quote(output) + " --jobs 2 --max-memory 100M");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(
+      run.err.rfind("prominent: error: batch: not started: 2 jobs at once on the largest meshes (" + meshes +
+                        "/a.ply 642 vertices, " + meshes + "/b.ply 642 vertices) need about 128 MB of " +
+                        "memory (`prominent info`'s report and `prominent field` on each), but the " +
+                        "limit is 100 MB (--max-memory); run at most 1 at once (--jobs 1)",
+                    0),
+      0u)
+      << run.err;
+  EXPECT_FALSE(fs::exists(output));
+  // the job of one mesh (as the Dask entry point runs it) checks its mesh before reading it: an error record
+  const std::string record = directory.file("records/a.json"), job_output = directory.file("a.field.ply");
+  run = directory.run("batch --job " + quote(meshes + "/a.ply") + " " + quote(job_output) + " " +
+                      quote(record) + " " + quote(directory.file("logs/a.log")) +
+                      " --command field --max-memory 1K");
+  EXPECT_EQ(run.exit_code, 0) << run.err;  // the supervisor always leaves a record
+  const nlohmann::json entry = nlohmann::json::parse(read_file(record));
+  EXPECT_EQ(entry["outcome"], "error");
+  EXPECT_EQ(
+      entry["message"].get<std::string>().rfind(
+          meshes + "/a.ply: not started: `prominent info`'s report and `prominent field` on 642 vertices " +
+              "need about ",
+          0),
+      0u)
+      << entry.dump();
+  EXPECT_FALSE(fs::exists(job_output));
+  // without a limit, both run
+  run = directory.run("batch " + quote(meshes) + " -o " + quote(output) + " --jobs 2 --max-memory 0 --quiet");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(fs::exists(output + "/a.field.ply"));
+}
+
 }  // namespace

@@ -29,6 +29,9 @@
 
 #include <fcntl.h>
 #include <glob.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -60,7 +63,8 @@ struct Batch_options {
   std::string command = "field";
   std::string format;  ///< output extension replacing the command's, e.g. .obj for enhance
   int jobs = 1;
-  int threads = 0;  ///< per mesh; 0: the cores shared out between the jobs
+  int threads = 0;         ///< per mesh; 0: the cores shared out between the jobs
+  std::string max_memory;  ///< for the meshes run at the same time, and for each: empty, "0" or a size
   bool is_forced = false, is_plan = false, is_collate = false, is_quiet = false;
   std::vector<std::string> job;  ///< MESH OUTPUT RECORD LOG: supervise one mesh (internal)
 };
@@ -319,13 +323,122 @@ Json report_fields(const io::Mesh_report& report) {
               {"problems", report.problems.size()}};
 }
 
+/// returns the name of the memory figure of the command line `words` (common.cpp): the subcommand, and for
+/// a sheet its kind.
+std::string memory_figure_name(const std::vector<std::string>& words) {
+  if (words.empty() || words.front() != "sheet") return words.empty() ? std::string() : words.front();
+  for (std::size_t k = 1; k < words.size(); ++k) {
+    if (words[k] == "--kind" && k + 1 < words.size()) return "sheet --kind " + words[k + 1];
+    if (words[k].rfind("--kind=", 0) == 0) return "sheet --kind " + words[k].substr(7);
+  }
+  return "sheet";
+}
+
+/// returns what a job of `command` runs, for the messages.
+std::string job_description(const std::string& command) {
+  return command == "info" ? "`prominent info`" : "`prominent info`'s report and `prominent " + command + "`";
+}
+
+/// what `prominent info`'s report leaves in a job's heap after `malloc_trim`, per vertex: the peak of
+/// `batch` with `--command field` over that of `field` alone, 1M and 4M vertices (benchmark/RESULTS.md).
+constexpr double report_leftover_per_vertex = 75;
+
+/// returns the estimated peak memory of one mesh's job: `prominent info`'s report, then the command, one
+/// after the other in the same process (most of the report's memory is freed before the command reads
+/// the mesh).
+double job_memory(const std::string& command, std::size_t vertices) {
+  if (command == "info") return estimate_memory("info", vertices);
+  return std::max(estimate_memory("info", vertices),
+                  estimate_memory(command, vertices, report_leftover_per_vertex));
+}
+
+/// returns the largest vertex count whose job fits in `bytes`.
+std::size_t largest_fitting_job(const std::string& command, double bytes) {
+  if (command == "info") return largest_fitting_mesh("info", bytes);
+  return std::min(largest_fitting_mesh("info", bytes),
+                  largest_fitting_mesh(command, bytes, report_leftover_per_vertex));
+}
+
+/// throws, naming `mesh`, if its job is estimated to need more than `limit` (before the mesh is read).
+void check_job_memory(const std::string& mesh, const std::string& command, const Memory_limit& limit) {
+  if (limit.bytes == 0) return;
+  const std::size_t vertices = io::declared_vertex_count(mesh);
+  const double needed = job_memory(command, vertices);
+  if (needed <= double(limit.bytes)) return;
+  throw std::runtime_error(mesh + ": not started: " + job_description(command) + " on " +
+                           std::to_string(vertices) + " vertices need about " + memory_text(needed) +
+                           " of memory, but the limit is " + memory_text(double(limit.bytes)) + " (" +
+                           limit.source + "); decimate the mesh to at most " +
+                           std::to_string(largest_fitting_job(command, double(limit.bytes))) +
+                           " vertices, free memory or use a larger machine, or set the limit with "
+                           "--max-memory SIZE (0: no check)");
+}
+
+/// refuses the batch before any mesh is read when the meshes that may run at the same time are estimated
+/// to need more memory than the limit: the sum of the jobs' estimates over the `--jobs` largest meshes
+/// to run (each job's process holds its own mesh; the supervisors and this process take a few MB).
+void check_batch_memory(const std::vector<Job>& jobs, const Batch_options& options,
+                        const std::string& command) {
+  const Memory_limit limit = memory_limit(options.max_memory);
+  if (limit.bytes == 0) return;
+  struct Need {
+    double bytes;
+    std::size_t vertices;
+    const Job* job;
+  };
+  std::vector<Need> needs;
+  for (const Job& job : jobs) {
+    if (job.is_up_to_date) continue;
+    const std::size_t vertices = io::declared_vertex_count(job.mesh);
+    needs.push_back(Need{job_memory(command, vertices), vertices, &job});
+  }
+  std::stable_sort(needs.begin(), needs.end(),
+                   [](const Need& a, const Need& b) { return a.bytes > b.bytes; });
+  const std::size_t at_once = std::min(needs.size(), std::size_t(std::max(1, options.jobs)));
+  double needed = 0;
+  for (std::size_t k = 0; k < at_once; ++k) needed += needs[k].bytes;
+  if (needed <= double(limit.bytes)) return;
+  std::size_t fitting = 0;  // how many of the largest fit together
+  for (double sum = 0; fitting < at_once && sum + needs[fitting].bytes <= double(limit.bytes);)
+    sum += needs[fitting++].bytes;
+  const std::string limit_text = memory_text(double(limit.bytes)) + " (" + limit.source + ")";
+  const std::string ways_out =
+      "free memory or use a larger machine, or set the limit with --max-memory SIZE (0: no check)";
+  const Need& largest = needs.front();
+  if (fitting == 0)
+    throw std::runtime_error("batch: not started: " + largest.job->mesh + " (" +
+                             std::to_string(largest.vertices) + " vertices) alone needs about " +
+                             memory_text(largest.bytes) + " of memory (" + job_description(command) +
+                             "), but the limit is " + limit_text + "; decimate it to at most " +
+                             std::to_string(largest_fitting_job(command, double(limit.bytes))) +
+                             " vertices or leave it out, " + ways_out);
+  std::string largest_meshes;
+  for (std::size_t k = 0; k < std::min<std::size_t>(at_once, 3); ++k)
+    largest_meshes +=
+        (k ? ", " : "") + needs[k].job->mesh + " " + std::to_string(needs[k].vertices) + " vertices";
+  if (at_once > 3) largest_meshes += " and " + std::to_string(at_once - 3) + " more";
+  throw std::runtime_error(
+      "batch: not started: " + std::to_string(at_once) + " jobs at once on the largest meshes (" +
+      largest_meshes + ") need about " + memory_text(needed) + " of memory (" + job_description(command) +
+      " on each), but the limit is " + limit_text + "; run at most " + std::to_string(fitting) +
+      " at once (--jobs " + std::to_string(fitting) + "), " + ways_out);
+}
+
 /// the work of one mesh, in the worker process (stderr is the log): the report, then the command.
 Json work(const Batch_options& options, const std::string& mesh, const std::string& output) {
   Json part = Json::object();
   const Stopwatch clock;
   io::Mesh_report report;
+  std::vector<std::string> arguments = words_of(options.command);
   try {
+    check_job_memory(mesh, memory_figure_name(arguments), memory_limit(options.max_memory));
     report = io::compute_mesh_report(mesh);
+#if defined(__GLIBC__)
+    // The report's memory back to the system before the command reads the mesh again: glibc keeps freed
+    // blocks below its mmap threshold (32 MiB, main.cpp), which added ~190 B per vertex to the command's
+    // peak (1M vertices, field: 1.50 GiB against 1.33 alone; 1.40 GiB with this).
+    ::malloc_trim(0);
+#endif
   } catch (const std::exception& error) {
     std::cerr << error_prefix << error.what() << std::endl;
     part["exit_code"] = exit_data_error;
@@ -334,7 +447,6 @@ Json work(const Batch_options& options, const std::string& mesh, const std::stri
   }
   part.update(report_fields(report));
   part["report_seconds"] = clock.seconds();
-  std::vector<std::string> arguments = words_of(options.command);
   const Stopwatch command_clock;
   int code = exit_success;
   if (arguments.front() == "info") {
@@ -348,6 +460,11 @@ Json work(const Batch_options& options, const std::string& mesh, const std::stri
     arguments.insert(arguments.begin() + 1, {mesh, "-o", output});
     if (std::find(arguments.begin(), arguments.end(), "--threads") == arguments.end())
       arguments.insert(arguments.end(), {"--threads", std::to_string(options.threads)});
+    const bool has_max_memory = std::any_of(arguments.begin(), arguments.end(), [](const std::string& word) {
+      return word.rfind("--max-memory", 0) == 0;
+    });
+    if (!options.max_memory.empty() && !has_max_memory)
+      arguments.insert(arguments.end(), {"--max-memory", options.max_memory});
     code = run_command_line(arguments);
   }
   part["exit_code"] = code;
@@ -504,17 +621,19 @@ std::size_t collate(const std::vector<Job>& jobs, const Batch_options& options) 
 
 /// returns the command line of the job supervising `job`.
 std::vector<std::string> job_arguments(const Job& job, const Batch_options& options) {
-  return {fs::read_symlink("/proc/self/exe").string(),
-          "batch",
-          "--job",
-          job.mesh,
-          job.output,
-          job.record,
-          job.log,
-          "--command",
-          options.command,
-          "--threads",
-          std::to_string(options.threads)};
+  std::vector<std::string> arguments{fs::read_symlink("/proc/self/exe").string(),
+                                     "batch",
+                                     "--job",
+                                     job.mesh,
+                                     job.output,
+                                     job.record,
+                                     job.log,
+                                     "--command",
+                                     options.command,
+                                     "--threads",
+                                     std::to_string(options.threads)};
+  if (!options.max_memory.empty()) arguments.insert(arguments.end(), {"--max-memory", options.max_memory});
+  return arguments;
 }
 
 /// starts `arguments` as a process; returns its id, or -1.
@@ -540,6 +659,8 @@ int run_batch(Batch_options options) {
   }
   std::vector<Job> jobs = make_plan(options, command);
   if (!options.is_forced) mark_up_to_date(jobs, options.command);
+  if (!options.is_plan && !options.is_collate)
+    check_batch_memory(jobs, options, memory_figure_name(words_of(options.command)));
   fs::create_directories(options.output);
   if (options.is_plan) {
     Json plan{{"output_directory", options.output}, {"command", options.command}, {"jobs", Json::array()}};
@@ -651,6 +772,13 @@ Command add_batch_command(CLI::App& app) {
       ->add_option("--threads", options->threads, "threads per mesh (0: the cores shared between the jobs)")
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();
+  command
+      ->add_option("--max-memory", options->max_memory,
+                   "refuse to start when the meshes run at the same time (the --jobs largest) are estimated "
+                   "to need more memory than SIZE together, and each mesh's job when it alone does (e.g. "
+                   "8G; default: what is available now; 0: no check); passed on to the command")
+      ->type_name("SIZE")
+      ->check(memory_size_validator());
   command->add_flag("--force", options->is_forced, "run every mesh, even those up to date");
   command->add_flag("--plan", options->is_plan, "print the jobs as JSON (with their command lines) and stop");
   command->add_flag("--collate", options->is_collate, "write the summary from the records, running nothing");

@@ -16,7 +16,7 @@ namespace {
 struct Info_options {
   std::string input;
   bool is_json = false;
-  Common_options common;  ///< --threads is accepted for uniformity; --quiet hides the progress
+  Common_options common;  ///< --threads is accepted for uniformity; --quiet hides the progress; --max-memory
 };
 
 /// returns `count` as text, or "-" when the count does not apply (`is_counted` false).
@@ -92,6 +92,8 @@ Command add_info_command(CLI::App& app) {
   command->add_flag("--json", options->is_json, "print the report as JSON");
   add_common_options(*command, options->common);
   return Command{command, [options] {
+                   // refused before reading, as every command that reads a mesh
+                   check_memory_before_reading(options->input, options->common);
                    io::Mesh_report report;
                    {
                      const Progress progress("reading and checking " + options->input,

@@ -152,7 +152,10 @@ void coloring_panels(const Sheet_command_options& options, const Loaded_mesh& lo
 
 /// runs the subcommand.
 void run_sheet(const Sheet_command_options& options) {
-  Mesh_job job(options.input, options.output, {".png"}, options.common);
+  // the kinds' peaks differ (those of field or enhance, and more): one memory figure per kind
+  Common_options common = options.common;
+  common.command = "sheet --kind " + options.kind;
+  Mesh_job job(options.input, options.output, {".png"}, common);
   const Messages& messages = job.messages;
   const Sheet_kind kind = sheet_kind_names.at(options.kind);
   Loaded_mesh loaded = job.load();

@@ -57,16 +57,20 @@ void add_common_options(CLI::App& command, Common_options& options) {
                   "refuse to start when the run is estimated to need more memory than SIZE (e.g. 8G; "
                   "default: what is available now, MemAvailable or the cgroup limit; 0: no check)")
       ->type_name("SIZE")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            try {
-              parse_memory_size(text);
-              return {};
-            } catch (const Usage_error& error) {
-              return error.what();
-            }
-          },
-          "SIZE", "memory size"));
+      ->check(memory_size_validator());
+}
+
+CLI::Validator memory_size_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          parse_memory_size(text);
+          return {};
+        } catch (const Usage_error& error) {
+          return error.what();
+        }
+      },
+      "SIZE", "memory size");
 }
 
 std::uint64_t parse_memory_size(const std::string& text) {
@@ -164,16 +168,29 @@ std::uint64_t resident_memory() {
 }
 
 /// Peak memory of a command at default options: `fixed` + `per_vertex` bytes times the vertex count,
-/// fitted to the peak RSS (GNU time) at 1M and 4M vertices, benchmark/RESULTS.md "Memory" (issue 16);
-/// view: color's and the page's text, measured at 1e5 and 1e6 vertices (there, "Sharing: glTF and the web
-/// viewer").
+/// fitted to the peak RSS (GNU time) at 1M and 4M vertices, benchmark/RESULTS.md "Memory" (issue 16),
+/// checked at 10M for most. A sheet's peak depends on its kind (those of field, or of three enhancements);
+/// plate's holds for a raster of a few megapixels or less (its size follows the object's, at the plate's
+/// scale and dpi).
 struct Memory_figure {
   const char* command;
   double fixed, per_vertex;
 };
 constexpr Memory_figure memory_figures[] = {
-    {"curvature", 46e6, 515}, {"field", 60e6, 1350},   {"color", 60e6, 1360}, {"curves", 60e6, 1360},
-    {"compare", 60e6, 1360},  {"enhance", 60e6, 1480}, {"render", 10e6, 276}, {"view", 60e6, 1500},
+    {"curvature", 46e6, 515},
+    {"field", 60e6, 1350},
+    {"color", 60e6, 1360},
+    {"curves", 60e6, 1360},
+    {"compare", 60e6, 1360},
+    {"enhance", 60e6, 1480},
+    {"render", 10e6, 276},
+    {"view", 60e6, 1500},
+    {"info", 10e6, 950},
+    {"plate", 105e6, 1370},
+    {"sheet --kind directions", 120e6, 1320},
+    {"sheet --kind colorings", 120e6, 1320},
+    {"sheet --kind bilateral", 110e6, 1640},
+    {"sheet --kind enhancement", 20e6, 1715},
 };
 /// the estimate is raised by this fraction: peak RSS varies from run to run and with the mesh
 constexpr double memory_margin = 0.1;
@@ -191,29 +208,50 @@ Memory_limit available_memory() {
   return limit;
 }
 
-double estimate_memory(const std::string& command, std::size_t vertices) {
+double estimate_memory(const std::string& command, std::size_t vertices, double extra_per_vertex) {
   for (const Memory_figure& figure : memory_figures)
     if (command == figure.command)
-      return (1 + memory_margin) * (figure.fixed + figure.per_vertex * static_cast<double>(vertices));
+      return (1 + memory_margin) *
+             (figure.fixed + (figure.per_vertex + extra_per_vertex) * static_cast<double>(vertices));
   return 0;
+}
+
+std::size_t largest_fitting_mesh(const std::string& command, double bytes, double extra_per_vertex) {
+  for (const Memory_figure& figure : memory_figures)
+    if (command == figure.command)
+      return static_cast<std::size_t>(std::max(
+          0., (bytes / (1 + memory_margin) - figure.fixed) / (figure.per_vertex + extra_per_vertex)));
+  return std::numeric_limits<std::size_t>::max();
 }
 
 void check_memory(const std::string& input, const std::string& command, std::size_t vertices,
                   const Memory_limit& limit) {
   const double needed = estimate_memory(command, vertices);
   if (limit.bytes == 0 || needed <= static_cast<double>(limit.bytes)) return;
-  // the largest mesh that fits, by the same estimate
-  std::size_t fitting = 0;
-  for (const Memory_figure& figure : memory_figures)
-    if (command == figure.command)
-      fitting = static_cast<std::size_t>(std::max(
-          0., (static_cast<double>(limit.bytes) / (1 + memory_margin) - figure.fixed) / figure.per_vertex));
   throw std::runtime_error(input + ": not started: `prominent " + command + "` on " +
                            std::to_string(vertices) + " vertices needs about " + memory_text(needed) +
                            " of memory, but the limit is " + memory_text(double(limit.bytes)) + " (" +
-                           limit.source + "); decimate the mesh to at most " + std::to_string(fitting) +
+                           limit.source + "); decimate the mesh to at most " +
+                           std::to_string(largest_fitting_mesh(command, double(limit.bytes))) +
                            " vertices, free memory or use a larger machine, or set the limit with "
                            "--max-memory SIZE (0: no check)");
+}
+
+Memory_limit memory_limit(const std::string& max_memory) {
+  Memory_limit limit;
+  if (max_memory.empty()) {
+    limit = available_memory();
+  } else if (max_memory != "0") {
+    limit.bytes = parse_memory_size(max_memory);
+    limit.source = "--max-memory";
+  }
+  return limit;
+}
+
+Memory_limit check_memory_before_reading(const std::string& input, const Common_options& common) {
+  const Memory_limit limit = memory_limit(common.max_memory);
+  if (limit.bytes > 0) check_memory(input, common.command, io::declared_vertex_count(input), limit);
+  return limit;
 }
 
 Length parse_length(const std::string& text) {
@@ -345,15 +383,7 @@ Mesh_job::Mesh_job(const std::string& input, const std::string& output,
 
 Loaded_mesh Mesh_job::load() {
   // Before reading: the reading itself takes a good part of the peak.
-  Memory_limit limit;
-  if (common_.max_memory.empty()) {
-    limit = available_memory();
-  } else if (common_.max_memory != "0") {
-    limit.bytes = parse_memory_size(common_.max_memory);
-    limit.source = "--max-memory";
-  }
-  const std::size_t declared = io::declared_vertex_count(input);
-  if (common_.max_memory != "0") check_memory(input, common_.command, declared, limit);
+  const Memory_limit limit = check_memory_before_reading(input, common_);
   const Stopwatch clock;
   Loaded_mesh loaded = load_mesh(input, messages);
   read_seconds_ = clock.seconds();

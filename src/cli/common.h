@@ -105,6 +105,8 @@ void add_common_options(CLI::App& command, Common_options& options);
 /// parses a memory size: bytes, or a number with a suffix K, M, G or T (powers of 1024; "GB", "GiB" too);
 /// throws `Usage_error` otherwise.
 std::uint64_t parse_memory_size(const std::string& text);
+/// returns a CLI11 validator accepting what `parse_memory_size` parses.
+CLI::Validator memory_size_validator();
 /// returns `bytes` as "1.4 GB" (powers of 1024).
 std::string memory_text(double bytes);
 
@@ -120,11 +122,21 @@ Memory_limit available_memory();
 /// returns the estimated peak memory (bytes) of `prominent command` on a mesh of `vertices` vertices,
 /// from the per-vertex figures measured at default options (benchmark/RESULTS.md, "Memory"); 0 for a
 /// command without a figure.
-double estimate_memory(const std::string& command, std::size_t vertices);
+/// `extra_per_vertex` bytes are added to the command's figure per vertex (with the same margin).
+double estimate_memory(const std::string& command, std::size_t vertices, double extra_per_vertex = 0);
+/// returns the largest vertex count whose estimate for `prominent command` (plus `extra_per_vertex`) fits in
+/// `bytes` (the largest count of all for a command without a figure).
+std::size_t largest_fitting_mesh(const std::string& command, double bytes, double extra_per_vertex = 0);
 /// throws `std::runtime_error` (naming `input`, with the estimate, the limit and the ways out) if
 /// `prominent command` on `vertices` vertices is estimated to need more than `limit`.
 void check_memory(const std::string& input, const std::string& command, std::size_t vertices,
                   const Memory_limit& limit);
+/// returns the limit `--max-memory` sets: `available_memory()` when `max_memory` is empty, none (0
+/// bytes) for "0", else the size given.
+Memory_limit memory_limit(const std::string& max_memory);
+/// before `input` is read: `check_memory` of `common.command` on the vertex count the file declares,
+/// against `memory_limit(common.max_memory)`; returns that limit.
+Memory_limit check_memory_before_reading(const std::string& input, const Common_options& common);
 
 /// returns a CLI11 validator accepting a positive length: a number, or a multiple of l as `2.5l`.
 CLI::Validator length_validator();
