@@ -98,6 +98,23 @@ Eigen::Index count_iterations(const Complex_matrix& a, const Complex_vector& b, 
   return cg.iterations();
 }
 
+/// checks that multigrid CG (at least two levels, and an operator complexity below `complexity` when it is
+/// given) solves a x = b to the direct solution.
+void expect_multigrid_solves_like_direct(const Complex_matrix& a, const Complex_vector& b,
+                                         double complexity = 0) {
+  Eigen::SimplicialLDLT<Complex_matrix> direct(a);
+  ASSERT_EQ(direct.info(), Eigen::Success);
+  const Complex_vector expected = direct.solve(b);
+  Multigrid_cg<Complex_matrix> cg(a);
+  ASSERT_EQ(cg.info(), Eigen::Success);
+  EXPECT_GE(cg.preconditioner().number_of_levels(), 2u);
+  if (complexity > 0) EXPECT_LT(cg.preconditioner().operator_complexity(), complexity);
+  cg.setTolerance(tight_residual);
+  const Complex_vector z = cg.solveWithGuess(b, Complex_vector::Zero(a.rows()));
+  EXPECT_EQ(cg.info(), Eigen::Success);
+  EXPECT_LT((z - expected).norm(), solution_tolerance * expected.norm());
+}
+
 class AggregationMultigridPhases : public ::testing::TestWithParam<Phases> {};
 INSTANTIATE_TEST_SUITE_P(AggregationMultigrid, AggregationMultigridPhases,
                          ::testing::Values(Phases::consistent, Phases::curved, Phases::random));
@@ -105,17 +122,7 @@ INSTANTIATE_TEST_SUITE_P(AggregationMultigrid, AggregationMultigridPhases,
 TEST_P(AggregationMultigridPhases, ConvergesToTheDirectSolution) {
   const Complex_matrix a = make_connection_laplacian(grid_side, GetParam(), 1);
   const Complex_vector b = make_random_vector(a.rows(), 2);
-  Eigen::SimplicialLDLT<Complex_matrix> direct(a);
-  ASSERT_EQ(direct.info(), Eigen::Success);
-  const Complex_vector expected = direct.solve(b);
-
-  Multigrid_cg<Complex_matrix> cg(a);
-  ASSERT_EQ(cg.info(), Eigen::Success);
-  EXPECT_GE(cg.preconditioner().number_of_levels(), 2u);
-  cg.setTolerance(tight_residual);
-  const Complex_vector z = cg.solveWithGuess(b, Complex_vector::Zero(a.rows()));
-  EXPECT_EQ(cg.info(), Eigen::Success);
-  EXPECT_LT((z - expected).norm(), solution_tolerance * expected.norm());
+  expect_multigrid_solves_like_direct(a, b);
 }
 
 TEST(AggregationMultigrid, NeedsFarFewerIterationsThanJacobiOnSmoothConnections) {
@@ -200,18 +207,7 @@ TEST(AggregationMultigrid, AVertexOfVeryHighDegreeKeepsTheCoarseLevelsSparse) {
   Complex_matrix a(rim + 1, rim + 1);
   a.setFromTriplets(entries.begin(), entries.end());
   const Complex_vector b = make_random_vector(a.rows(), 11);
-  Eigen::SimplicialLDLT<Complex_matrix> direct(a);
-  ASSERT_EQ(direct.info(), Eigen::Success);
-  const Complex_vector expected = direct.solve(b);
-
-  Multigrid_cg<Complex_matrix> cg(a);
-  ASSERT_EQ(cg.info(), Eigen::Success);
-  EXPECT_GE(cg.preconditioner().number_of_levels(), 2u);
-  EXPECT_LT(cg.preconditioner().operator_complexity(), 3.);
-  cg.setTolerance(tight_residual);
-  const Complex_vector z = cg.solveWithGuess(b, Complex_vector::Zero(a.rows()));
-  EXPECT_EQ(cg.info(), Eigen::Success);
-  EXPECT_LT((z - expected).norm(), solution_tolerance * expected.norm());
+  expect_multigrid_solves_like_direct(a, b, 3.);
 }
 
 }  // namespace

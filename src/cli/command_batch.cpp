@@ -365,13 +365,9 @@ void check_job_memory(const std::string& mesh, const std::string& command, const
   const std::size_t vertices = io::declared_vertex_count(mesh);
   const double needed = job_memory(command, vertices);
   if (needed <= double(limit.bytes)) return;
-  throw std::runtime_error(mesh + ": not started: " + job_description(command) + " on " +
-                           std::to_string(vertices) + " vertices need about " + memory_text(needed) +
-                           " of memory, but the limit is " + memory_text(double(limit.bytes)) + " (" +
-                           limit.source + "); decimate the mesh to at most " +
-                           std::to_string(largest_fitting_job(command, double(limit.bytes))) +
-                           " vertices, free memory or use a larger machine, or set the limit with "
-                           "--max-memory SIZE (0: no check)");
+  throw std::runtime_error(
+      memory_refusal(mesh, job_description(command) + " on " + std::to_string(vertices) + " vertices need",
+                     needed, limit, largest_fitting_job(command, double(limit.bytes))));
 }
 
 /// refuses the batch before any mesh is read when the meshes that may run at the same time are estimated

@@ -228,13 +228,18 @@ void check_memory(const std::string& input, const std::string& command, std::siz
                   const Memory_limit& limit) {
   const double needed = estimate_memory(command, vertices);
   if (limit.bytes == 0 || needed <= static_cast<double>(limit.bytes)) return;
-  throw std::runtime_error(input + ": not started: `prominent " + command + "` on " +
-                           std::to_string(vertices) + " vertices needs about " + memory_text(needed) +
-                           " of memory, but the limit is " + memory_text(double(limit.bytes)) + " (" +
-                           limit.source + "); decimate the mesh to at most " +
-                           std::to_string(largest_fitting_mesh(command, double(limit.bytes))) +
-                           " vertices, free memory or use a larger machine, or set the limit with "
-                           "--max-memory SIZE (0: no check)");
+  throw std::runtime_error(
+      memory_refusal(input, "`prominent " + command + "` on " + std::to_string(vertices) + " vertices needs",
+                     needed, limit, largest_fitting_mesh(command, double(limit.bytes))));
+}
+
+std::string memory_refusal(const std::string& input, const std::string& what_needs, double needed,
+                           const Memory_limit& limit, std::size_t fitting) {
+  return input + ": not started: " + what_needs + " about " + memory_text(needed) +
+         " of memory, but the limit is " + memory_text(double(limit.bytes)) + " (" + limit.source +
+         "); decimate the mesh to at most " + std::to_string(fitting) +
+         " vertices, free memory or use a larger machine, or set the limit with --max-memory SIZE (0: no "
+         "check)";
 }
 
 Memory_limit memory_limit(const std::string& max_memory) {

@@ -127,6 +127,11 @@ double estimate_memory(const std::string& command, std::size_t vertices, double 
 /// returns the largest vertex count whose estimate for `prominent command` (plus `extra_per_vertex`) fits in
 /// `bytes` (the largest count of all for a command without a figure).
 std::size_t largest_fitting_mesh(const std::string& command, double bytes, double extra_per_vertex = 0);
+/// returns the refusal of a run on `input`: what would run and its verb (`what_needs`, e.g. "`prominent
+/// field` on 642 vertices needs"), the estimate `needed`, the limit, and the ways out (at most `fitting`
+/// vertices).
+std::string memory_refusal(const std::string& input, const std::string& what_needs, double needed,
+                           const Memory_limit& limit, std::size_t fitting);
 /// throws `std::runtime_error` (naming `input`, with the estimate, the limit and the ways out) if
 /// `prominent command` on `vertices` vertices is estimated to need more than `limit`.
 void check_memory(const std::string& input, const std::string& command, std::size_t vertices,
