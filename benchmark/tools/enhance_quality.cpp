@@ -95,16 +95,20 @@ Mesh with_positions(const synthetic::Relief& relief, const std::vector<Eigen::Ve
   return mesh;
 }
 
-Case relief_case(const std::string& family, double noise, bool is_eroded, std::size_t vertices) {
-  const synthetic::Relief relief = synthetic::generate_preset_relief(family, vertices, noise, is_eroded, 1);
+/// returns the case `name` of a generated relief: its noisy input against its clean truth.
+Case case_of(const synthetic::Relief& relief, std::string name) {
   Case c;
-  char name[128];
-  std::snprintf(name, sizeof name, "%s%s, noise %.2f", family.c_str(), is_eroded ? " eroded" : "", noise);
-  c.name = name;
+  c.name = std::move(name);
   c.input = with_positions(relief, relief.input_positions);
   c.reference = std::make_unique<Reference>(with_positions(relief, relief.clean_positions));
   c.l = prominent::internal::median_edge_length(c.input, c.input.points());
   return c;
+}
+
+Case relief_case(const std::string& family, double noise, bool is_eroded, std::size_t vertices) {
+  char name[128];
+  std::snprintf(name, sizeof name, "%s%s, noise %.2f", family.c_str(), is_eroded ? " eroded" : "", noise);
+  return case_of(synthetic::generate_preset_relief(family, vertices, noise, is_eroded, 1), name);
 }
 
 /// A score and the parameters it was reached with.
@@ -417,14 +421,8 @@ Score run_defaults(const Case& c, int threads) {
 }
 
 Case validation_case(const std::string& family, double noise, std::uint64_t seed, std::size_t vertices) {
-  const synthetic::Relief relief =
-      synthetic::generate_relief(synthetic::validation_family(family, vertices, noise, seed));
-  Case c;
-  c.name = family;
-  c.input = with_positions(relief, relief.input_positions);
-  c.reference = std::make_unique<Reference>(with_positions(relief, relief.clean_positions));
-  c.l = prominent::internal::median_edge_length(c.input, c.input.points());
-  return c;
+  return case_of(synthetic::generate_relief(synthetic::validation_family(family, vertices, noise, seed)),
+                 family);
 }
 
 struct Validation_row {
