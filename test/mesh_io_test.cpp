@@ -425,8 +425,8 @@ TEST(MeshIo, AsciiPlyColoursOutOfRangeAreClampedAndEmptyElementsSkipped) {
 TEST(MeshIo, VertexOfVeryHighDegreeIsReadWithoutQuadraticCost) {
   // A disk of 200,000 triangles around one vertex. The fan test was quadratic in the degree (4e10
   // comparisons here) and so was CGAL's polygon_soup_to_polygon_mesh, which looks for each new edge around
-  // its vertex (~70 s for this disk); both are linear now (the read takes a fraction of a second). The disk
-  // is a valid mesh, read as it is.
+  // its vertex (93 s for this disk); both are linear now (make_polygon_mesh: the CLI reads it in 0.14 s).
+  // The disk is a valid mesh, read as it is.
   constexpr std::size_t rim = 200000;
   std::string off = "OFF\n" + std::to_string(rim + 1) + " " + std::to_string(rim) + " 0\n0 0 0\n";
   for (std::size_t k = 0; k < rim; ++k) {

@@ -2,7 +2,7 @@
 // A valid polygon soup into a Surface_mesh in linear time: the mesh CGAL's polygon_soup_to_polygon_mesh
 // makes, index for index. That function adds the polygons one by one with Euler::add_face, which looks
 // for each edge of a new polygon among the halfedges around its vertex: around a vertex of degree d it
-// pays d per polygon, d^2 in all (a disk of 200,000 triangles around one vertex took ~70 s to read).
+// pays d per polygon, d^2 in all (a disk of 200,000 triangles around one vertex: 93 s to read, 0.14 s here).
 // Here the edges are found in a hash table, and the links CGAL's incremental construction leaves are
 // set from the finished polygons.
 
