@@ -575,11 +575,11 @@ TEST(CliEnhance, WritesTheMeshWithItsVerticesAndFacesInEveryFormat) {
     const std::string output = directory.file("enhanced" + extension);
     const Cli_run run = directory.run("enhance " + quote(input) + " -o " + quote(output) + " --threads 2");
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_TRUE(
-        std::regex_search(run.err, std::regex("step 1: prominent bilateral filter, sigma_c = "
-                                              "[0-9.e+-]+ \\([0-9.]+ l\\), [0-9]+ iterations, over a ball "
-                                              "of 2 sigma_c, each "
-                                              "followed by an inflating pass \\(mu = 1\\)\n")))
+    EXPECT_TRUE(std::regex_search(
+        run.err, std::regex("step 1: prominent bilateral filter, sigma_c = "
+                            "[0-9.e+-]+ \\([0-9.]+ l\\), 4 iterations \\(auto\\), over a ball "
+                            "of 2 sigma_c, each "
+                            "followed by an inflating pass \\(mu = 1\\)\n")))
         << run.err;
     for (const std::string expected :
          {"step 2: inverse-curvature flow, tau = ", "field (computed once", "field solve: converged",
@@ -806,7 +806,7 @@ TEST(Cli, RefusesARunEstimatedNotToFitInMemoryWithTheEstimateAndTheWayOut) {
                       0),
       0u)
       << small.err;  // 1.1 x (60 MB + 642 x 1350 B)
-  EXPECT_NE(small.err.find("but the limit is 1 MB (--max-memory); decimate the mesh to at most 0 vertices"),
+  EXPECT_NE(small.err.find("but the limit is 1 MB (--max-memory); free memory or use a larger machine"),
             std::string::npos)
       << small.err;
   EXPECT_FALSE(fs::exists(output));
@@ -873,7 +873,7 @@ TEST(Cli, EveryCommandThatReadsAMeshIsRefusedBeforeReadingWhenItDoesNotFit) {
                             0),
               0u)
         << run.err;
-    EXPECT_NE(run.err.find("but the limit is 1 KB (--max-memory); decimate the mesh to at most 0 vertices"),
+    EXPECT_NE(run.err.find("but the limit is 1 KB (--max-memory); free memory or use a larger machine"),
               std::string::npos)
         << run.err;
     EXPECT_EQ(run.out, "");
@@ -899,7 +899,7 @@ TEST(Cli, BatchIsRefusedWhenTheMeshesRunAtOnceDoNotFitAndEachJobChecksItsMesh) {
             0u)
       << run.err;
   EXPECT_NE(run.err.find("(`prominent info`'s report and `prominent field`), but the limit is 1 KB "
-                         "(--max-memory); decimate it to at most 0 vertices or leave it out"),
+                         "(--max-memory); free memory or use a larger machine"),
             std::string::npos)
       << run.err;
   EXPECT_FALSE(fs::exists(output));

@@ -87,7 +87,7 @@ std::map<std::string, Code_default> code_defaults() {
       {"Smooth_field_settings::tolerance", of(smooth.tolerance)},
       {"Smooth_field_settings::maximal_iterations", of(smooth.maximal_iterations)},
       {"Enhance_settings::filter_scale", of(enhance.filter_scale)},
-      {"Enhance_settings::bilateral_iterations", of(enhance.bilateral_iterations)},
+      {"prominent::automatic_bilateral_iterations", of(double(prominent::automatic_bilateral_iterations))},
       {"Enhance_settings::inflation_factor", of(enhance.inflation_factor)},
       {"Enhance_settings::pre_smoothing_iterations", of(enhance.pre_smoothing_iterations)},
       {"Enhance_settings::flow_iterations", of(enhance.flow_iterations)},
@@ -149,10 +149,11 @@ TEST(Defaults, ReadmeStatesTheCodeDefaults) {
       << "the field command's defaults";
 
   const prominent::Enhance_settings enhance;
-  for (const std::string& stated : {phrase("`sigma_c = S`, default %g l", enhance.filter_scale.value),
-                                    phrase("`N` iterations, default %d", enhance.bilateral_iterations),
-                                    phrase("default `MU` = %g", enhance.inflation_factor),
-                                    phrase("`tau = T l`, default %g l²", enhance.flow_step.value)})
+  for (const std::string& stated :
+       {phrase("`sigma_c = S`, default %g l", enhance.filter_scale.value),
+        phrase("`N` iterations, default `auto`: %d", prominent::automatic_bilateral_iterations),
+        phrase("default `MU` = %g", enhance.inflation_factor),
+        phrase("`tau = T l`, default %g l²", enhance.flow_step.value)})
     EXPECT_NE(readme.find(stated), std::string::npos) << "README: " << stated;
 
   const prominent::Along_field_settings along;
@@ -179,7 +180,8 @@ TEST(Defaults, SettingsCommentsStateTheCodeDefaults) {
   const std::string enhancement = as_prose(read_source_file("include/prominent/core/enhancement.h"));
   const prominent::Enhance_settings enhance;
   for (const std::string& stated :
-       {phrase("%g l and %d iterations", enhance.filter_scale.value, enhance.bilateral_iterations),
+       {phrase("%g l and %d iterations", enhance.filter_scale.value,
+               prominent::automatic_bilateral_iterations),
         phrase("`edge_lengths(%g)` is tau = %g l^2", enhance.flow_step.value, enhance.flow_step.value)})
     EXPECT_NE(enhancement.find(stated), std::string::npos) << "enhancement.h: " << stated;
 

@@ -104,10 +104,40 @@ TEST(EnhanceRelief, KeepsAPlanePlanar) {
   // the filter and the curvature of the flow are zero up to rounding)
   const Vector3d normal = Vector3d(0.3, -0.2, 1).normalized();
   Mesh mesh = height_field([](double x, double y) { return -0.3 * x + 0.2 * y; }, 40);
-  const prominent::Enhancement_result result = prominent::enhance_relief(mesh);
+  // (a clean plane: the automatic filter would not run, so its iterations are given)
+  const prominent::Enhancement_result result = prominent::enhance_relief(mesh, np::bilateral_iterations(4));
   EXPECT_TRUE(result.field.is_solved);
-  EXPECT_GT(result.bilateral.iterations, 0);
+  EXPECT_EQ(result.bilateral.iterations, 4);
   for (Vertex v : mesh.vertices()) EXPECT_NEAR(to_eigen(mesh.point(v)).dot(normal), 0., 1e-12);
+}
+
+TEST(EnhanceRelief, AutomaticFilterLeavesACleanScanUnfilteredAndFiltersANoisyOne) {
+  // the default `bilateral_iterations` is automatic: no filter below 0.05 l of estimated noise, 4 above
+  for (const double noise : {0.0, 0.2}) {
+    SCOPED_TRACE(noise);
+    const auto relief =
+        prominent::synthetic::generate_preset_relief("plane_rosette_letters", 6000, noise, false, 3);
+    Mesh mesh = relief_mesh(relief, relief.input_positions);
+    const auto flow_only = [&] {
+      Mesh copy = mesh;
+      prominent::enhance_relief(copy, np::bilateral_iterations(0));
+      return copy;
+    }();
+    const prominent::Enhancement_result result = prominent::enhance_relief(mesh);
+    EXPECT_GT(result.scan.number_of_samples, 0u);
+    if (noise == 0) {
+      EXPECT_LT(result.scan.noise, prominent::Noise_adapted_scales::quiet_noise);
+      EXPECT_EQ(result.bilateral.iterations, 0);
+      // the flow alone: the same result as with the filter switched off by hand
+      for (Vertex v : mesh.vertices()) EXPECT_EQ(mesh.point(v), flow_only.point(v));
+    } else {
+      EXPECT_GT(result.scan.noise, 0.1);
+      EXPECT_EQ(result.bilateral.iterations, prominent::automatic_bilateral_iterations);
+      std::size_t different = 0;
+      for (Vertex v : mesh.vertices()) different += mesh.point(v) != flow_only.point(v);
+      EXPECT_GT(different, mesh.number_of_vertices() / 2);
+    }
+  }
 }
 
 TEST(EnhanceRelief, NoisyReliefGetsLowerNormalErrorThanInputAndFleishman) {

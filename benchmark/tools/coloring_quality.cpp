@@ -30,6 +30,7 @@
 #include "prominent/core/scan_estimates.h"
 #include "prominent/smooth_along_field.h"
 #include "relief_mesh.h"
+#include "scale_selection.h"
 #include "synthetic/synthetic_relief.h"
 
 #include <CGAL/property_map.h>
@@ -50,6 +51,7 @@
 namespace {
 
 namespace synthetic = prominent::synthetic;
+namespace pb = prominent::benchmark;
 using prominent::Curvature_scalar;
 
 /// the must-show of issue 12: at noise >= 0.15 the defaults beat the best baseline by this margin, and
@@ -349,6 +351,7 @@ int main(int argc, char** argv) {
   bool is_explore = false, is_relief_methods = false;
   std::string radii_text = explored_radii_default, smoothing_text = explored_smoothing_default;
   double across = 0.5;
+  std::string select_text, select_radii_text = "0,2.5,3,3.5,4";
   CLI::App app{"Ranks colorings against the true relief curvature of synthetic reliefs (Markdown tables)."};
   app.add_option("--set", set, "presets (the generator's three presets) or validation (its eleven families)")
       ->check(CLI::IsMember({"presets", "validation"}))
@@ -370,7 +373,15 @@ int main(int argc, char** argv) {
   app.add_option("--smoothing", smoothing_text, "--explore: along-field sigmas in l (0: none)")
       ->capture_default_str();
   app.add_option("--across", across, "--explore: the along-field sigma across, in l")->capture_default_str();
+  app.add_option("--select", select_text,
+                 "instead of the table: CSV of the per-vertex scale selections' scores (intervals, Lepski; "
+                 "unsmoothed and smoothed along the field) at these confidences, beside the defaults and "
+                 "the best of mean and maximal curvature at 2-5 rings");
+  app.add_option("--select-radii", select_radii_text, "--select: the jet radii in l (0: 2 rings)")
+      ->capture_default_str();
   if (const auto exit_code = prominent::tools::parse_arguments(app, argc, argv)) return *exit_code;
+  const std::vector<double> select_confidences = parse_list<double>(select_text);
+  const std::vector<double> select_radii = parse_list<double>(select_radii_text);
   const std::vector<double> explored_radii = parse_list<double>(radii_text);
   const std::vector<double> explored_smoothing = parse_list<double>(smoothing_text);
   const std::vector<std::uint64_t> seeds = parse_list<std::uint64_t>(seeds_text);
@@ -413,7 +424,12 @@ int main(int argc, char** argv) {
     print_relief_tables(scores, height_columns, true, "");
     return 0;
   }
-  if (is_explore) {
+  if (!select_confidences.empty()) {
+    std::printf("family,seed,noise,estimated_noise,relief_vertices,defaults,baseline_best");
+    for (double g : select_confidences)
+      std::printf(",ici%g,ici%g_smoothed,lepski%g,lepski%g_smoothed", g, g, g, g);
+    std::printf("\n");
+  } else if (is_explore) {
     std::printf("family,seed,noise,estimated_noise,relief_vertices");
     for (double r : explored_radii)
       for (double a : explored_smoothing) std::printf(",r%g_s%g", r, a);
@@ -447,6 +463,45 @@ int main(int argc, char** argv) {
           const auto score = [&](const std::vector<double>& scalar) {
             return spearman(restrict_to(scalar, c.relief_vertices), c.truth);
           };
+          if (!select_confidences.empty()) {
+            prominent::Field_settings settings;
+            settings.threads = threads;
+            const prominent::Field_values values = prominent::core::compute_prominent_field(array, settings);
+            const double smoothing =
+                values.result.adaptive_smoothing > 0 ? values.result.adaptive_smoothing : 1.5;
+            std::printf("%s,%llu,%g,%.4f,%zu,%.4f", family.c_str(), static_cast<unsigned long long>(seed),
+                        noise, scan.noise, c.relief_vertices.size(),
+                        score(prominent_scalar(c, values, values.result.adaptive_smoothing, threads)));
+            double baseline = -2;
+            for (int rings : baseline_rings) {
+              prominent::Differential_quantities_settings jets;
+              jets.rings = rings;
+              jets.threads = threads;
+              std::vector<prominent::Jet_quantities> q;
+              prominent::core::estimate_differential_quantities(array, jets, q);
+              baseline = std::max({baseline, score(jet_scalar(q, Curvature_scalar::mean)),
+                                   score(jet_scalar(q, Curvature_scalar::maximal))});
+            }
+            std::printf(",%.4f", baseline);
+            // the scales unsmoothed, and each smoothed along the field as the defaults smooth
+            const auto smoothed = [&](const std::vector<double>& curvatures) {
+              prominent::Field_values v = values;
+              v.prominent_curvatures = curvatures;
+              return prominent_scalar(c, v, smoothing, threads);
+            };
+            pb::Multiscale_curvatures m =
+                pb::estimate_multiscale_curvatures(array, values.prominent_directions, select_radii, threads);
+            pb::Multiscale_curvatures m_smoothed = m;
+            for (auto& curvatures : m_smoothed.curvatures) curvatures = smoothed(curvatures);
+            for (double g : select_confidences)
+              std::printf(",%.4f,%.4f,%.4f,%.4f", score(pb::select_by_intervals(m, g)),
+                          score(pb::select_by_intervals(m_smoothed, g)),
+                          score(pb::select_by_differences(m, g)),
+                          score(pb::select_by_differences(m_smoothed, g)));
+            std::printf("\n");
+            std::fflush(stdout);
+            return;
+          }
           if (is_explore) {
             std::printf("%s,%llu,%g,%.4f,%zu", family.c_str(), static_cast<unsigned long long>(seed), noise,
                         scan.noise, c.relief_vertices.size());

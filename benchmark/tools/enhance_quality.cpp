@@ -45,6 +45,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -410,11 +411,20 @@ Score best_bilateral_normal_filter(const Case& c, const Validation_sweeps& sweep
   return best;
 }
 
+/// The settings of "ours, defaults" the command line changed (to choose a default: --ours-...).
+struct Ours_overrides {
+  int bilateral_iterations = prominent::Enhance_settings{}.bilateral_iterations;
+  int flow_iterations = prominent::Enhance_settings{}.flow_iterations;
+};
+Ours_overrides ours_overrides;
+
 /// runs `enhance_relief` at the library's defaults (the full pipeline) on a copy of `c`'s input.
 Score run_defaults(const Case& c, int threads) {
   Mesh mesh = c.input;
   const auto start = std::chrono::steady_clock::now();
-  prominent::enhance_relief(mesh, np::number_of_threads(threads));
+  prominent::enhance_relief(mesh, np::number_of_threads(threads)
+                                      .bilateral_iterations(ours_overrides.bilateral_iterations)
+                                      .flow_iterations(ours_overrides.flow_iterations));
   Score s = score(c, mesh, "defaults");
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
@@ -451,8 +461,49 @@ double best_baseline(const Validation_row& r, double Score::*metric) {
   return best;
 }
 
+/// The tuned baselines of the validation cases already run, kept in a file between runs (--baseline-cache):
+/// they depend only on the case and the sweeps, and take most of a run's time.
+class Baseline_cache {
+ public:
+  Baseline_cache() = default;
+  explicit Baseline_cache(std::string path) : path_(std::move(path)) {
+    std::ifstream in(path_);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string key, name, parameters;
+      Score s;
+      if (std::getline(fields, key, '\t') && std::getline(fields, name, '\t') &&
+          (fields >> s.normal >> s.distance >> s.roughness) && fields.ignore() &&
+          std::getline(fields, parameters))
+        s.parameters = parameters, scores_[key + '\t' + name] = s;
+    }
+  }
+
+  /// returns the cached score of `name` for `key`, or computes it with `compute` and keeps it.
+  template <typename Compute>
+  Score get(const std::string& key, const std::string& name, Compute&& compute) {
+    const auto found = scores_.find(key + '\t' + name);
+    if (found != scores_.end()) return found->second;
+    const Score s = compute();
+    scores_[key + '\t' + name] = s;
+    if (!path_.empty()) {
+      std::ofstream out(path_, std::ios::app);
+      char numbers[128];
+      std::snprintf(numbers, sizeof numbers, "%.17g %.17g %.17g", s.normal, s.distance, s.roughness);
+      out << key << '\t' << name << '\t' << numbers << '\t' << s.parameters << '\n';
+    }
+    return s;
+  }
+
+ private:
+  std::string path_;
+  std::map<std::string, Score> scores_;
+};
+
 Validation_row evaluate_validation(const std::string& family, double noise, std::uint64_t seed,
-                                   std::size_t vertices, int threads, const Validation_sweeps& sweeps) {
+                                   std::size_t vertices, int threads, const Validation_sweeps& sweeps,
+                                   Baseline_cache& cache) {
   const auto start = std::chrono::steady_clock::now();
   const Case c = validation_case(family, noise, seed, vertices);
   Validation_row row;
@@ -461,9 +512,16 @@ Validation_row evaluate_validation(const std::string& family, double noise, std:
   row.noise = noise;
   row.clean_roughness = c.reference->clean_flat_roughness();
   row.input = score(c, c.input, "-");
-  row.taubin = best_taubin(c, sweeps.taubin_iterations);
-  row.fleishman = best_fleishman(c, threads);
-  row.normal_filter = best_bilateral_normal_filter(c, sweeps);
+  char key[512];
+  std::snprintf(key, sizeof key, "%s|%llu|%.17g|%zu|%s|%s|%s|%s", family.c_str(),
+                static_cast<unsigned long long>(seed), noise, vertices,
+                join(sweeps.taubin_iterations).c_str(), join(sweeps.normal_filter_range_sigmas).c_str(),
+                join(sweeps.normal_filter_iterations).c_str(),
+                join(sweeps.normal_filter_vertex_iterations).c_str());
+  row.taubin = cache.get(key, "taubin", [&] { return best_taubin(c, sweeps.taubin_iterations); });
+  row.fleishman = cache.get(key, "fleishman", [&] { return best_fleishman(c, threads); });
+  row.normal_filter =
+      cache.get(key, "normal_filter", [&] { return best_bilateral_normal_filter(c, sweeps); });
   row.defaults = run_defaults(c, threads);
   row.normals = run_normal_filter(c, false, threads);
   row.normals_flow = run_normal_filter(c, true, threads);
@@ -625,7 +683,7 @@ void check_normal_filter(const std::string& directory, const Validation_sweeps& 
 /// runs the validation set: every family x noise level, one seed after the other.
 void run_validation(const std::vector<std::string>& families, const std::vector<std::uint64_t>& seeds,
                     const std::vector<double>& noise_levels, std::size_t vertices, int threads,
-                    const Validation_sweeps& sweeps, const std::string& command) {
+                    const Validation_sweeps& sweeps, const std::string& command, Baseline_cache& cache) {
   char date[64];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
@@ -663,7 +721,7 @@ void run_validation(const std::vector<std::string>& families, const std::vector<
     std::vector<Validation_row> rows;
     for (const std::string& family : families)
       for (double noise : noise_levels)
-        rows.push_back(evaluate_validation(family, noise, seed, vertices, threads, sweeps));
+        rows.push_back(evaluate_validation(family, noise, seed, vertices, threads, sweeps, cache));
     print_validation_seed(rows, seed,
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
@@ -724,6 +782,16 @@ int main(int argc, char** argv) {
   app.add_flag("--check-normal-filter", is_check_normal_filter,
                "instead: the bilateral normal filtering baseline on the --pairs, at the peer code's defaults "
                "and at its best of the validation sweep");
+  app.add_option("--ours-bilateral-iterations", ours_overrides.bilateral_iterations,
+                 "\"ours, defaults\" with these filter iterations (-1: automatic)")
+      ->capture_default_str();
+  app.add_option("--ours-flow-iterations", ours_overrides.flow_iterations,
+                 "\"ours, defaults\" with these flow iterations (-1: automatic)")
+      ->capture_default_str();
+  std::string baseline_cache;
+  app.add_option("--baseline-cache", baseline_cache,
+                 "--set validation: a file keeping the tuned baselines' scores of every case run (read, then "
+                 "appended to): a rerun with other settings of ours skips their sweeps");
   if (const auto exit_code = prominent::tools::parse_arguments(app, argc, argv)) return *exit_code;
   try {
     const auto start = std::chrono::steady_clock::now();
@@ -735,7 +803,8 @@ int main(int argc, char** argv) {
       for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
       if (app.count("--families") == 0) families = synthetic::validation_family_names();
       if (app.count("--vertices") == 0) vertices = 20000;
-      run_validation(families, seeds, validation_noise, vertices, threads, sweeps, command);
+      Baseline_cache cache(baseline_cache);
+      run_validation(families, seeds, validation_noise, vertices, threads, sweeps, command, cache);
     } else if (is_sweep) {
       std::vector<Case> cases;
       for (const std::string& family : families)

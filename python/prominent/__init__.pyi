@@ -61,7 +61,7 @@ def enhance(
     *,
     threads: int = ...,
     sigma_c: Length = ...,
-    bilateral_iterations: int = ...,
+    bilateral_iterations: Union[int, Literal["auto"]] = ...,
     inflation: float = ...,
     flow_iterations: Union[int, Literal["auto"]] = ...,
     steps: str = ...,

@@ -401,13 +401,18 @@ void check_batch_memory(const std::vector<Job>& jobs, const Batch_options& optio
   const std::string ways_out =
       "free memory or use a larger machine, or set the limit with --max-memory SIZE (0: no check)";
   const Need& largest = needs.front();
-  if (fitting == 0)
-    throw std::runtime_error("batch: not started: " + largest.job->mesh + " (" +
-                             std::to_string(largest.vertices) + " vertices) alone needs about " +
-                             memory_text(largest.bytes) + " of memory (" + job_description(command) +
-                             "), but the limit is " + limit_text + "; decimate it to at most " +
-                             std::to_string(largest_fitting_job(command, double(limit.bytes))) +
-                             " vertices or leave it out, " + ways_out);
+  if (fitting == 0) {
+    // below a job's fixed need no decimation helps
+    const std::size_t fitting_vertices = largest_fitting_job(command, double(limit.bytes));
+    throw std::runtime_error(
+        "batch: not started: " + largest.job->mesh + " (" + std::to_string(largest.vertices) +
+        " vertices) alone needs about " + memory_text(largest.bytes) + " of memory (" +
+        job_description(command) + "), but the limit is " + limit_text + "; " +
+        (fitting_vertices > 0
+             ? "decimate it to at most " + std::to_string(fitting_vertices) + " vertices or leave it out, "
+             : std::string()) +
+        ways_out);
+  }
   std::string largest_meshes;
   for (std::size_t k = 0; k < std::min<std::size_t>(at_once, 3); ++k)
     largest_meshes +=

@@ -26,6 +26,9 @@ struct Enhance_options {
   std::string flow_iterations = settings.flow_iterations == automatic_iterations
                                     ? std::string("auto")
                                     : std::to_string(settings.flow_iterations);
+  std::string bilateral_iterations = settings.bilateral_iterations == automatic_iterations
+                                         ? std::string("auto")
+                                         : std::to_string(settings.bilateral_iterations);
   std::string normal_iterations = settings.normal_iterations == automatic_iterations
                                       ? std::string("auto")
                                       : std::to_string(settings.normal_iterations);
@@ -78,12 +81,15 @@ std::pair<bool, bool> parse_steps(const std::string& text) {
 }
 
 /// prints the resolved parameters of the enhancement.
-void print_parameters(const Messages& messages, const Enhance_settings& settings, double l) {
+void print_parameters(const Messages& messages, const Enhance_settings& settings, double l,
+                      const Enhancement_result& result) {
   std::ostringstream line;
   line.precision(6);
   line << "median edge length l = " << l;
   messages.print(line.str());
-  if (settings.bilateral_iterations > 0 && settings.filter_kind == Bilateral_filter_kind::normals) {
+  const bool is_automatic = settings.bilateral_iterations == automatic_iterations;
+  const int bilateral_iterations = is_automatic ? result.bilateral.iterations : settings.bilateral_iterations;
+  if (settings.bilateral_iterations != 0 && settings.filter_kind == Bilateral_filter_kind::normals) {
     line.str("");
     line << "step 1: guided normal filter, sigma_s = " << describe_length(settings.normal_scale, l)
          << ", sigma_r = " << settings.normal_range_sigma << ", ";
@@ -96,16 +102,20 @@ void print_parameters(const Messages& messages, const Enhance_settings& settings
       line << ", " << settings.normal_along_factor << " times wider along the features";
     line << "; " << settings.vertex_iterations << " vertex iterations";
     messages.print(line.str());
-  } else if (settings.bilateral_iterations > 0) {
+  } else if (bilateral_iterations > 0) {
     line.str("");
     line << "step 1: " << name_of(filter_names, settings.filter_kind)
          << " bilateral filter, sigma_c = " << describe_length(settings.filter_scale, l) << ", "
-         << settings.bilateral_iterations << " iterations, over "
+         << bilateral_iterations << " iterations" << (is_automatic ? " (auto)" : "") << ", over "
          << (settings.filter_neighborhood == Filter_neighborhood::one_ring ? "each vertex's 1-ring"
                                                                            : "a ball of 2 sigma_c");
     if (settings.inflation_factor > 0)
       line << ", each followed by an inflating pass (mu = " << settings.inflation_factor << ")";
     messages.print(line.str());
+  } else if (is_automatic && settings.bilateral_iterations != 0) {
+    messages.print(text("step 1: bilateral filter skipped (auto: the estimated noise, ", result.scan.noise,
+                        " l, is below ", Noise_adapted_scales::quiet_noise,
+                        " l; --bilateral-iterations N filters anyway)"));
   } else
     messages.print("step 1: bilateral filter skipped");
   if (settings.flow_iterations != 0) {
@@ -173,6 +183,9 @@ void run_enhance(const Enhance_options& options) {
   if (!options.normal_scale.empty()) settings.normal_scale = parse_length(options.normal_scale);
   settings.flow_iterations = parse_iterations(options.flow_iterations, "--flow-iterations");
   settings.normal_iterations = parse_iterations(options.normal_iterations, "--normal-iterations");
+  settings.bilateral_iterations = parse_iterations(options.bilateral_iterations, "--bilateral-iterations");
+  if (settings.bilateral_iterations > 1000)
+    throw Usage_error("invalid --bilateral-iterations '" + options.bilateral_iterations + "': at most 1000");
   const auto [has_bilateral, has_flow] = parse_steps(options.steps);
   if (!has_bilateral) settings.bilateral_iterations = 0;
   if (!has_flow) settings.flow_iterations = 0;
@@ -193,7 +206,7 @@ void run_enhance(const Enhance_options& options) {
   if (!(result.median_edge_length > 0))
     throw std::runtime_error(options.input + ": the median edge length is zero");
 
-  print_parameters(messages, settings, result.median_edge_length);
+  print_parameters(messages, settings, result.median_edge_length, result);
   if (result.is_field_computed) {
     messages.print("field (computed once on a copy pre-smoothed by " +
                    std::to_string(settings.pre_smoothing_iterations) +
@@ -227,8 +240,12 @@ Command add_enhance_command(CLI::App& app) {
         add_length_option(command, "--sigma-c", options.filter_scale,
                           "spatial scale sigma_c of the bilateral filter: a length or a multiple of l",
                           settings.filter_scale);
-        add_number_option(command, "--bilateral-iterations", settings.bilateral_iterations,
-                          "iterations of the bilateral filter", 0, 1000);
+        command
+            .add_option("--bilateral-iterations", options.bilateral_iterations,
+                        "iterations of the bilateral filter, or auto: " +
+                            std::to_string(automatic_bilateral_iterations) +
+                            ", none on a scan whose estimated noise is below 0.05 l")
+            ->capture_default_str();
         add_number_option(
             command, "--inflation", settings.inflation_factor,
             "mu of the inflating pass after each filter iteration (Taubin's lambda|mu; 0: the paper's "

@@ -235,11 +235,13 @@ void check_memory(const std::string& input, const std::string& command, std::siz
 
 std::string memory_refusal(const std::string& input, const std::string& what_needs, double needed,
                            const Memory_limit& limit, std::size_t fitting) {
+  // below the command's fixed need no decimation helps
+  const std::string decimation =
+      fitting > 0 ? "decimate the mesh to at most " + std::to_string(fitting) + " vertices, " : "";
   return input + ": not started: " + what_needs + " about " + memory_text(needed) +
-         " of memory, but the limit is " + memory_text(double(limit.bytes)) + " (" + limit.source +
-         "); decimate the mesh to at most " + std::to_string(fitting) +
-         " vertices, free memory or use a larger machine, or set the limit with --max-memory SIZE (0: no "
-         "check)";
+         " of memory, but the limit is " + memory_text(double(limit.bytes)) + " (" + limit.source + "); " +
+         decimation +
+         "free memory or use a larger machine, or set the limit with --max-memory SIZE (0: no check)";
 }
 
 Memory_limit memory_limit(const std::string& max_memory) {

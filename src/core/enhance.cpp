@@ -55,7 +55,7 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
   std::vector<Eigen::Vector3d> directions = inputs.prominent_directions, base_normals = inputs.base_normals;
   std::vector<double> betas = inputs.betas;
   const bool needs_directions =
-      settings.flow_iterations != 0 || (settings.bilateral_iterations > 0 && (is_prominent || is_steered));
+      settings.flow_iterations != 0 || (settings.bilateral_iterations != 0 && (is_prominent || is_steered));
   auto start = Clock::now();
   if (needs_directions && (directions.empty() || (settings.flow_iterations != 0 && base_normals.empty()))) {
     Array_mesh smoothed = mesh;
@@ -78,7 +78,7 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
 
   internal::Relief_enhancer enhancer(mesh, is_constrained, settings.threads, settings.do_safety_check, l);
   start = Clock::now();
-  if (is_normal_filter && settings.bilateral_iterations > 0) {
+  if (is_normal_filter && settings.bilateral_iterations != 0) {
     internal::Normal_filter_parameters parameters;
     parameters.spatial_sigma = settings.normal_scale.resolve(l);
     parameters.range_sigma = settings.normal_range_sigma;
@@ -131,8 +131,16 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     result.normal_discrepancy =
         internal::normal_discrepancy(mesh, mesh.points, original, is_constrained, settings.threads) / l;
   } else {
-    result.bilateral = enhancer.filter(settings.bilateral_iterations, sigma_c,
-                                       is_prominent ? &directions : nullptr, mu, is_one_ring);
+    int iterations = settings.bilateral_iterations;
+    if (iterations == automatic_iterations) {
+      // a scan without measurable noise is not smoothed (benchmark/RESULTS-enhance.md, "Clean scans")
+      Scan_estimate_settings scan_settings;
+      scan_settings.threads = settings.threads;
+      result.scan = estimate_scan(mesh, scan_settings);
+      iterations = result.scan.noise < Noise_adapted_scales::quiet_noise ? 0 : automatic_bilateral_iterations;
+    }
+    result.bilateral =
+        enhancer.filter(iterations, sigma_c, is_prominent ? &directions : nullptr, mu, is_one_ring);
   }
   result.bilateral_seconds = seconds_since(start);
   start = Clock::now();

@@ -120,7 +120,7 @@ void make_mesh(const std::vector<Point_3>& points, const PolygonRange& polygons,
     // Edges are numbered as add_face creates them: by polygon, then by corner; the halfedge of a new
     // edge that goes along the polygon is the edge's first.
     for (std::size_t i = 0; i < n; ++i) {
-      const Vertex_index a(Mesh::size_type(polygon[i])), b(Mesh::size_type(polygon[(i + 1) % n]));
+      const Vertex_index a{Mesh::size_type(polygon[i])}, b{Mesh::size_type(polygon[(i + 1) % n])};
       Halfedge_index h = open.take(a, b);
       if (h == Halfedge_index()) {
         h = mesh.add_edge(a, b);

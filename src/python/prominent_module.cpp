@@ -458,9 +458,7 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
       throw Value_error(std::string(name) + ": expected 'auto' or a non-negative integer");
   };
   length("sigma_c", settings.filter_scale);
-  settings.bilateral_iterations =
-      number_in(option(options, "bilateral_iterations", settings.bilateral_iterations),
-                "bilateral_iterations", 0, 1000);
+  iterations("bilateral_iterations", settings.bilateral_iterations);
   settings.inflation_factor =
       number_in(option(options, "inflation", settings.inflation_factor), "inflation", 0, 2);
   iterations("flow_iterations", settings.flow_iterations);
@@ -764,14 +762,15 @@ relief_residual relief_strength relief_bend alpha beta prominent_x prominent_y p
 prominent_curvature``. The prominent
 direction is a line field (v and -v are the same direction). Raises RuntimeError when the solve fails.)doc";
 constexpr const char* enhance_doc =
-    R"doc(enhance(vertices, triangles, *, sigma_c="1.75l", bilateral_iterations=4, inflation=1.0,
+    R"doc(enhance(vertices, triangles, *, sigma_c="1.75l", bilateral_iterations="auto", inflation=1.0,
         flow_iterations=5, steps="bilateral,flow", filter="prominent", normal_iterations="auto",
         normal_discrepancy=1.0, normal_scale="0.6l", normal_range=0.35, normal_along=3.0,
         vertex_iterations=10, flow_on_features=False, pre_smoothing=1, flow_step="0.08l",
         flow_cap="0.1l", height_radius="3l", threads=0, **field_options)
 
 Relief enhancement (``prominent enhance``): returns the enhanced vertices, float64 (n, 3), same order;
-the triangles do not change. ``flow_iterations`` and ``normal_iterations`` take ``"auto"``.)doc";
+the triangles do not change. ``bilateral_iterations``, ``flow_iterations`` and ``normal_iterations`` take ``"auto"``
+(``bilateral_iterations``: 4, or 0 on a scan whose estimated noise is below 0.05 l).)doc";
 constexpr const char* color_doc =
     R"doc(color(vertices, triangles, *, method="prominent", lambda_=0.0, transfer="arctan",
       colormap="grey", smooth_along=None, smooth_across=None, threads=0, **field_options)

@@ -42,6 +42,8 @@ enum class Filter_neighborhood {
 constexpr int automatic_iterations = -1;
 /// the iteration cap of the flow's automatic mode.
 constexpr int automatic_flow_iteration_limit = 200;
+/// the bilateral filter's iterations in its automatic mode, on a scan with measurable noise.
+constexpr int automatic_bilateral_iterations = 4;
 /// the iteration cap of the normal filter's automatic mode.
 constexpr int automatic_normal_iteration_limit = 64;
 
@@ -58,8 +60,13 @@ struct Enhance_settings {
   /// the vertices the bilateral filter averages over: by default a ball of 2 sigma_c, wider than the
   /// paper's 1-ring at sigma_c = 1.75 l (`one_ring` is the paper's N(p), for comparison: RESULTS-enhance.md).
   Filter_neighborhood filter_neighborhood = Filter_neighborhood::ball;
-  /// iterations of the bilateral filter (step 1); 0 skips it.
-  int bilateral_iterations = 4;
+  /// iterations of the bilateral filter (step 1); 0 skips it. `automatic_iterations`:
+  /// `automatic_bilateral_iterations` (4), or none when the scan's estimated noise is below
+  /// `Noise_adapted_scales::quiet_noise` (0.05 l): a clean scan is not smoothed, and its relief is left to
+  /// the flow (on the validation set's clean cases the filter cost 0.15-4.1 degrees of normal error:
+  /// benchmark/RESULTS-enhance.md, "Clean scans"). The prominent and Fleishman filters; the normal filter
+  /// has `normal_iterations`.
+  int bilateral_iterations = automatic_iterations;
   /// mu of the inflating pass (>= 0): each filter iteration is followed by a pass moving every vertex by
   /// -mu times the filter's displacement (Taubin's lambda|mu with lambda = 1), never farther than its
   /// smoothing move, which undoes the shrinkage of convex and concave parts; 0 is the paper's filter.
