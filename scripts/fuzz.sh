@@ -28,6 +28,7 @@ if [ -z "${SKIP_BUILD:-}" ]; then  # SKIP_BUILD=1: run the targets already built
 fi
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:allocator_may_return_null=0"
+export LSAN_OPTIONS="suppressions=$here/test/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 
 # seeds: the test meshes of each target's format; the CLI gets command lines, the repair target bytes

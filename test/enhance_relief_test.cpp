@@ -140,6 +140,50 @@ TEST(EnhanceRelief, AutomaticFilterLeavesACleanScanUnfilteredAndFiltersANoisyOne
   }
 }
 
+TEST(EnhanceRelief, TangentialRelaxationEvensOutTheSamplingInTheSurface) {
+  // the relaxation alone (no filter, no flow): on a jittered grid of a tilted plane every vertex stays in
+  // the plane and the edge lengths even out; on a sphere cap the vertices stay on the surface to second
+  // order (a tangent-plane move of d leaves it by about kappa d^2 / 2)
+  const auto spread = [](const Mesh& mesh) {  // coefficient of variation of the edge lengths
+    double sum = 0, squares = 0;
+    for (auto e : mesh.edges()) {
+      const double length =
+          std::sqrt(CGAL::squared_distance(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1))));
+      sum += length, squares += length * length;
+    }
+    const double count = double(mesh.number_of_edges()), mean = sum / count;
+    return std::sqrt(squares / count - mean * mean) / mean;
+  };
+  const auto relax = [](Mesh& mesh, int iterations) {
+    return prominent::enhance_relief(
+        mesh, np::tangential_iterations(iterations).bilateral_iterations(0).flow_iterations(0));
+  };
+  const Vector3d normal = Vector3d(0.3, -0.2, 1).normalized();
+  Mesh plane = height_field([](double x, double y) { return -0.3 * x + 0.2 * y; }, 30);
+  const double before = spread(plane);
+  EXPECT_EQ(relax(plane, 3).tangential_iterations, 3);
+  for (Vertex v : plane.vertices()) EXPECT_NEAR(to_eigen(plane.point(v)).dot(normal), 0., 1e-12);
+  EXPECT_LT(spread(plane), 0.8 * before) << before << " -> " << spread(plane);
+
+  const double radius = 2;
+  const auto sphere = [&](double x, double y) { return std::sqrt(radius * radius - x * x - y * y); };
+  Mesh cap = height_field(sphere, 30);
+  const double l = prominent::internal::median_edge_length(cap, cap.points());
+  relax(cap, 3);
+  for (Vertex v : cap.vertices()) EXPECT_NEAR(to_eigen(cap.point(v)).norm(), radius, 0.02 * l);
+}
+
+TEST(EnhanceRelief, TangentialRelaxationRunsWithTheAutomaticFilterOnly) {
+  const auto relief =
+      prominent::synthetic::generate_preset_relief("plane_rosette_letters", 6000, 0.2, false, 3);
+  Mesh mesh = relief_mesh(relief, relief.input_positions);
+  Mesh flow_only = mesh;
+  EXPECT_EQ(prominent::enhance_relief(mesh).tangential_iterations,
+            prominent::automatic_tangential_iterations);
+  // the flow alone (step 1 off) is not relaxed
+  EXPECT_EQ(prominent::enhance_relief(flow_only, np::bilateral_iterations(0)).tangential_iterations, 0);
+}
+
 TEST(EnhanceRelief, NoisyReliefGetsLowerNormalErrorThanInputAndFleishman) {
   for (const char* family : {"plane_rosette_letters", "sphere_meander_rings"}) {
     const auto relief = prominent::synthetic::generate_preset_relief(family, 15000, 0.3, false, 2);

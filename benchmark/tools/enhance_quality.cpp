@@ -415,6 +415,7 @@ Score best_bilateral_normal_filter(const Case& c, const Validation_sweeps& sweep
 struct Ours_overrides {
   int bilateral_iterations = prominent::Enhance_settings{}.bilateral_iterations;
   int flow_iterations = prominent::Enhance_settings{}.flow_iterations;
+  int tangential_iterations = prominent::Enhance_settings{}.tangential_iterations;
 };
 Ours_overrides ours_overrides;
 
@@ -424,7 +425,8 @@ Score run_defaults(const Case& c, int threads) {
   const auto start = std::chrono::steady_clock::now();
   prominent::enhance_relief(mesh, np::number_of_threads(threads)
                                       .bilateral_iterations(ours_overrides.bilateral_iterations)
-                                      .flow_iterations(ours_overrides.flow_iterations));
+                                      .flow_iterations(ours_overrides.flow_iterations)
+                                      .tangential_iterations(ours_overrides.tangential_iterations));
   Score s = score(c, mesh, "defaults");
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
@@ -787,6 +789,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ours-flow-iterations", ours_overrides.flow_iterations,
                  "\"ours, defaults\" with these flow iterations (-1: automatic)")
+      ->capture_default_str();
+  app.add_option("--ours-tangential-iterations", ours_overrides.tangential_iterations,
+                 "\"ours, defaults\" with this many tangential relaxation iterations first")
       ->capture_default_str();
   std::string baseline_cache;
   app.add_option("--baseline-cache", baseline_cache,

@@ -75,6 +75,7 @@
   X(normal_along_factor) /* see `Enhance_settings::normal_along_factor` */ \
   X(normal_discrepancy) /* see `Enhance_settings::normal_discrepancy` */ \
   X(flow_on_features_only) /* see `Enhance_settings::is_flow_on_features_only` */ \
+  X(tangential_iterations) /* see `Enhance_settings::tangential_iterations` */ \
   /* coloring and curves block (compute_coloring.h, smooth_along_field.h, extract_curves.h) */ \
   X(color_mapping) /* see `Color_mapping` (core/coloring.h): the mapping `compute_coloring` uses as is (for a batch) */ \
   X(color_transfer) /* see `Coloring_settings::transfer` */ \

@@ -62,6 +62,7 @@ def enhance(
     threads: int = ...,
     sigma_c: Length = ...,
     bilateral_iterations: Union[int, Literal["auto"]] = ...,
+    tangential_iterations: Union[int, Literal["auto"]] = ...,
     inflation: float = ...,
     flow_iterations: Union[int, Literal["auto"]] = ...,
     steps: str = ...,

@@ -26,6 +26,9 @@ struct Enhance_options {
   std::string flow_iterations = settings.flow_iterations == automatic_iterations
                                     ? std::string("auto")
                                     : std::to_string(settings.flow_iterations);
+  std::string tangential_iterations = settings.tangential_iterations == automatic_iterations
+                                          ? std::string("auto")
+                                          : std::to_string(settings.tangential_iterations);
   std::string bilateral_iterations = settings.bilateral_iterations == automatic_iterations
                                          ? std::string("auto")
                                          : std::to_string(settings.bilateral_iterations);
@@ -87,6 +90,12 @@ void print_parameters(const Messages& messages, const Enhance_settings& settings
   line.precision(6);
   line << "median edge length l = " << l;
   messages.print(line.str());
+  if (result.tangential_iterations > 0)
+    messages.print(text("step 0: tangential relaxation, ", result.tangential_iterations, " iteration",
+                        result.tangential_iterations == 1 ? "" : "s",
+                        settings.tangential_iterations == automatic_iterations ? " (auto)" : "",
+                        ", each vertex moved ", tangential_step,
+                        " of the way to its 1-ring's centroid in its tangent plane"));
   const bool is_automatic = settings.bilateral_iterations == automatic_iterations;
   const int bilateral_iterations = is_automatic ? result.bilateral.iterations : settings.bilateral_iterations;
   if (settings.bilateral_iterations != 0 && settings.filter_kind == Bilateral_filter_kind::normals) {
@@ -184,6 +193,10 @@ void run_enhance(const Enhance_options& options) {
   settings.flow_iterations = parse_iterations(options.flow_iterations, "--flow-iterations");
   settings.normal_iterations = parse_iterations(options.normal_iterations, "--normal-iterations");
   settings.bilateral_iterations = parse_iterations(options.bilateral_iterations, "--bilateral-iterations");
+  settings.tangential_iterations = parse_iterations(options.tangential_iterations, "--tangential-iterations");
+  if (settings.tangential_iterations > 1000)
+    throw Usage_error("invalid --tangential-iterations '" + options.tangential_iterations +
+                      "': at most 1000");
   if (settings.bilateral_iterations > 1000)
     throw Usage_error("invalid --bilateral-iterations '" + options.bilateral_iterations + "': at most 1000");
   const auto [has_bilateral, has_flow] = parse_steps(options.steps);
@@ -276,6 +289,14 @@ Command add_enhance_command(CLI::App& app) {
             .add_option("--normal-iterations", options.normal_iterations,
                         "with --filter normals: iterations of the face-normal filter, or auto: until the "
                         "fitted surface lies --normal-discrepancy times the estimated noise from the input")
+            ->capture_default_str();
+        command
+            .add_option("--tangential-iterations", options.tangential_iterations,
+                        "iterations of a tangential relaxation before step 1 (each vertex moved half-way "
+                        "to its 1-ring's centroid in its tangent plane: unfolds faces folded by noise), or "
+                        "auto: " +
+                            std::to_string(automatic_tangential_iterations) +
+                            ", none on a scan whose estimated noise is below 0.05 l")
             ->capture_default_str();
         command.add_flag("--flow-on-features", settings.is_flow_on_features_only,
                          "the flow moves only the vertices the field finds on a feature (beta > 1/2)");

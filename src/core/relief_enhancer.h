@@ -252,6 +252,31 @@ class Relief_enhancer {
     return result;
   }
 
+  /// moves every interior vertex `step` of the way to the centroid of its 1-ring, in the tangent plane of
+  /// its mollified normal only, `iterations` times: a tangential relaxation that evens out the sampling
+  /// (faces folded by noise along the surface unfold) without moving the surface to first order. Border
+  /// vertices (fewer faces than neighbours) and constrained vertices stay.
+  void relax_tangentially(int iterations, double step) {
+    const std::size_t n = flat_.size();
+    std::vector<Eigen::Vector3d> normals, scratch, proposed(n);
+    std::vector<std::uint8_t> is_held(n, 0);
+    for (int iteration = 0; iteration < iterations; ++iteration) {
+      compute_smoothed_normals(flat_, threads_, normals, scratch);
+      parallel_for_each_index(n, threads_, {}, [&](std::size_t i) {
+        const Index first = flat_.neighbor_offsets[i], last = flat_.neighbor_offsets[i + 1];
+        const bool is_border = flat_.face_offsets[i + 1] - flat_.face_offsets[i] < last - first;
+        proposed[i] = flat_.points[i];
+        if (is_constrained_[i] || is_border || last == first || normals[i].isZero()) return;
+        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+        for (Index k = first; k < last; ++k) centroid += flat_.points[flat_.neighbors[k]];
+        const Eigen::Vector3d d = centroid / double(last - first) - flat_.points[i];
+        const Eigen::Vector3d tangent = d - d.dot(normals[i]) * normals[i];
+        if (tangent.allFinite()) proposed[i] += step * tangent;
+      });
+      apply(proposed, is_held);
+    }
+  }
+
   /// moves the vertices to `proposed` (one position per vertex; constrained vertices stay) through the
   /// safety check when it is on, and returns what moved as a filter result.
   Bilateral_filter_result move_to(std::vector<Eigen::Vector3d> proposed) {

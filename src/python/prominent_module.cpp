@@ -436,12 +436,12 @@ py::dict field(const Float_array& vertices, const Index_array& triangles, int th
 
 py::array_t<double> enhance(const Float_array& vertices, const Index_array& triangles, int threads,
                             const py::kwargs& options) {
-  check_keywords(
-      options,
-      {"sigma_c", "bilateral_iterations", "inflation", "flow_iterations", "steps", "filter",
-       "normal_iterations", "normal_discrepancy", "normal_scale", "normal_range", "normal_along",
-       "vertex_iterations", "flow_on_features", "pre_smoothing", "flow_step", "flow_cap", "height_radius"},
-      true, "enhance");
+  check_keywords(options,
+                 {"sigma_c", "bilateral_iterations", "inflation", "flow_iterations", "steps", "filter",
+                  "normal_iterations", "normal_discrepancy", "normal_scale", "normal_range", "normal_along",
+                  "vertex_iterations", "flow_on_features", "pre_smoothing", "flow_step", "flow_cap",
+                  "height_radius", "tangential_iterations"},
+                 true, "enhance");
   Enhance_settings settings;
   settings.threads = number_in(threads, "threads", 0, 4096);
   settings.field = field_settings_of(options, settings.threads);
@@ -459,6 +459,7 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
   };
   length("sigma_c", settings.filter_scale);
   iterations("bilateral_iterations", settings.bilateral_iterations);
+  iterations("tangential_iterations", settings.tangential_iterations);
   settings.inflation_factor =
       number_in(option(options, "inflation", settings.inflation_factor), "inflation", 0, 2);
   iterations("flow_iterations", settings.flow_iterations);
@@ -770,7 +771,8 @@ constexpr const char* enhance_doc =
 
 Relief enhancement (``prominent enhance``): returns the enhanced vertices, float64 (n, 3), same order;
 the triangles do not change. ``bilateral_iterations``, ``flow_iterations`` and ``normal_iterations`` take ``"auto"``
-(``bilateral_iterations``: 4, or 0 on a scan whose estimated noise is below 0.05 l).)doc";
+(``bilateral_iterations``: 4, or 0 on a scan whose estimated noise is below 0.05 l), and so does
+``tangential_iterations`` (the relaxation before the filter: 1, or 0 below 0.05 l).)doc";
 constexpr const char* color_doc =
     R"doc(color(vertices, triangles, *, method="prominent", lambda_=0.0, transfer="arctan",
       colormap="grey", smooth_along=None, smooth_across=None, threads=0, **field_options)

@@ -17,9 +17,21 @@ list(APPEND fuzz_targets fuzz_repair_mesh)
 # The subcommands without main.cpp (the target has its own entry point), compiled as one unity source.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX "/main\\.cpp$")
-add_executable(fuzz_cli_options fuzz_cli_options.cpp ${cli_sources})
+# the viewer's assets as the CLI has them (src/CMakeLists.txt generates them at configure time), and
+# cairo for `plate`
+set(viewer_assets ${PROJECT_BINARY_DIR}/src/generated/viewer_assets.cpp)
+set_source_files_properties(${viewer_assets} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
+endif()
+add_executable(fuzz_cli_options fuzz_cli_options.cpp ${cli_sources} ${viewer_assets})
 target_include_directories(fuzz_cli_options PRIVATE ${PROJECT_SOURCE_DIR}/src/cli ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fuzz_cli_options PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(CAIRO_FOUND)
+  target_link_libraries(fuzz_cli_options PRIVATE PkgConfig::CAIRO)
+  target_compile_definitions(fuzz_cli_options PRIVATE PROMINENT_WITH_CAIRO)
+endif()
 set_target_properties(fuzz_cli_options PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 list(APPEND fuzz_targets fuzz_cli_options)
 

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: the command line of `prominent`. The input is split at newlines into arguments, parsed
-// by the subcommands' CLI11 definitions and, when it parses, run from an empty scratch directory, where
+// by every subcommand's CLI11 definitions (`run_command_line`, as main does) and, when it parses, run from
+// an empty scratch directory, where
 // no input mesh exists: the option checks done after parsing (lengths, output paths, ranges) run, and the
 // command stops at reading its input. Every outcome must be an exit code; output goes nowhere.
 
@@ -18,35 +19,6 @@
 #include <unistd.h>
 
 namespace {
-
-/// runs `prominent` with `arguments` as main does; returns its exit code.
-int run_cli(std::vector<std::string> arguments) {
-  using namespace prominent::cli;
-  CLI::App app{"prominent"};
-  app.require_subcommand(1, 1);
-  app.set_version_flag("--version", "prominent 0.1.0");
-  const std::vector<Command> commands{
-      add_info_command(app),  add_curvature_command(app), add_field_command(app),   add_enhance_command(app),
-      add_color_command(app), add_render_command(app),    add_compare_command(app), add_curves_command(app)};
-  std::vector<char*> argv{const_cast<char*>("prominent")};
-  for (std::string& argument : arguments) argv.push_back(argument.data());
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error);
-  }
-  for (const Command& command : commands) {
-    if (!command.app->parsed()) continue;
-    try {
-      return command.run();
-    } catch (const Usage_error&) {
-      return exit_usage_error;
-    } catch (const std::exception&) {
-      return exit_data_error;
-    }
-  }
-  return exit_usage_error;
-}
 
 /// An empty directory the target works in, so that no argument names an existing mesh.
 struct Scratch_directory {
@@ -74,7 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!current.empty()) arguments.push_back(current);
   std::streambuf* out = std::cout.rdbuf(sink.rdbuf());
   std::streambuf* err = std::cerr.rdbuf(sink.rdbuf());
-  run_cli(arguments);
+  prominent::cli::run_command_line(arguments);
   std::cout.rdbuf(out);
   std::cerr.rdbuf(err);
   sink.str({});

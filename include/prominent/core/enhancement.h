@@ -44,6 +44,10 @@ constexpr int automatic_iterations = -1;
 constexpr int automatic_flow_iteration_limit = 200;
 /// the bilateral filter's iterations in its automatic mode, on a scan with measurable noise.
 constexpr int automatic_bilateral_iterations = 4;
+/// the tangential relaxation's iterations in its automatic mode, on a scan with measurable noise.
+constexpr int automatic_tangential_iterations = 1;
+/// the fraction of the way to its 1-ring's centroid a vertex moves in one tangential iteration.
+constexpr double tangential_step = 0.5;
 /// the iteration cap of the normal filter's automatic mode.
 constexpr int automatic_normal_iteration_limit = 64;
 
@@ -67,6 +71,14 @@ struct Enhance_settings {
   /// benchmark/RESULTS-enhance.md, "Clean scans"). The prominent and Fleishman filters; the normal filter
   /// has `normal_iterations`.
   int bilateral_iterations = automatic_iterations;
+  /// iterations of a tangential relaxation before step 1: each interior vertex moved half-way to its
+  /// 1-ring's centroid in its tangent plane, which unfolds faces folded by noise along the surface without
+  /// moving the surface to first order; 0: none. `automatic_iterations`: `automatic_tangential_iterations`
+  /// (1) when step 1 runs, none when it is skipped (`bilateral_iterations = 0`) or the scan's estimated
+  /// noise is below `Noise_adapted_scales::quiet_noise`, as the filter. One iteration lowered the normal
+  /// error of the four real denoising pairs by 0.13-0.27 degrees and won 22 of the 44 validation cases of the
+  /// tuning seed against 13 (benchmark/RESULTS-enhance.md, "Tangential relaxation").
+  int tangential_iterations = automatic_iterations;
   /// mu of the inflating pass (>= 0): each filter iteration is followed by a pass moving every vertex by
   /// -mu times the filter's displacement (Taubin's lambda|mu with lambda = 1), never farther than its
   /// smoothing move, which undoes the shrinkage of convex and concave parts; 0 is the paper's filter.
@@ -183,7 +195,8 @@ struct Enhancement_result {
   double largest_move = 0;              ///< largest distance of a vertex from its input position
   double median_edge_length = 0;        ///< l
   double field_seconds = 0, bilateral_seconds = 0, flow_seconds = 0;  ///< wall time of each stage
-  Scan_estimates scan;  ///< the input's noise, when a step derived a parameter from it
+  Scan_estimates scan;            ///< the input's noise, when a step derived a parameter from it
+  int tangential_iterations = 0;  ///< iterations of the tangential relaxation run
   double normal_discrepancy =
       0;  ///< with `filter_kind = normals`: RMS distance of the result from the input along the normals, in l
 };
