@@ -88,6 +88,8 @@ std::map<std::string, Code_default> code_defaults() {
       {"Smooth_field_settings::maximal_iterations", of(smooth.maximal_iterations)},
       {"Enhance_settings::filter_scale", of(enhance.filter_scale)},
       {"prominent::automatic_bilateral_iterations", of(double(prominent::automatic_bilateral_iterations))},
+      {"prominent::automatic_tangential_iterations", of(double(prominent::automatic_tangential_iterations))},
+      {"prominent::tangential_step", of(prominent::tangential_step)},
       {"Enhance_settings::inflation_factor", of(enhance.inflation_factor)},
       {"Enhance_settings::pre_smoothing_iterations", of(enhance.pre_smoothing_iterations)},
       {"Enhance_settings::flow_iterations", of(enhance.flow_iterations)},
