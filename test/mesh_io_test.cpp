@@ -582,6 +582,22 @@ TEST(MeshIo, SelfOverlappingPolygonsFoundByFuzzingGiveAValidMeshOrAMessage) {
   }
 }
 
+TEST(MeshIo, ATriangulationThatJoinsTwoVerticesTwiceIsRefused) {
+  // Found by fuzz_repair_mesh: three degenerate polygons (repeated corners) whose triangulation adds, as
+  // a diagonal, an edge another polygon already has. The mesh held two edges between the same vertices;
+  // written, it read back as another, non-manifold mesh (5 vertices became 7). Refused with its reason.
+  const std::string path = data_dir + "/fuzz_diagonal_on_an_edge.off";
+  Mesh mesh;
+  try {
+    prominent::io::read_mesh(path, mesh);
+    ADD_FAILURE() << "read";
+  } catch (const Mesh_io_error& error) {
+    EXPECT_EQ(std::string(error.what()).rfind(path + ": ", 0), 0u) << error.what();
+    EXPECT_NE(std::string(error.what()).find("joins two vertices by two edges"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(MeshIo, PolygonsOfFiveCornersAndMoreAreTriangulatedAndCanBeWritten) {
   // A pentagon and a hexagon sharing an edge: their triangulation left removed faces in the mesh, which
   // write_mesh refused ("a mesh with garbage"), found by fuzz_repair_mesh.

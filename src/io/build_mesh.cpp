@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <unordered_map>
@@ -110,6 +111,21 @@ std::size_t build_triangulated(const std::string& path, const std::vector<Point_
       throw failed();
   }
   if (!CGAL::is_valid_polygon_mesh(mesh)) throw failed();
+  // A diagonal that joins two vertices an edge already joins makes a second edge between them: the mesh is
+  // valid as a halfedge structure, but a file has no way to tell the two edges apart, so that what is
+  // written would read back non-manifold, as another mesh (found by fuzz_repair_mesh)
+  std::vector<Mesh::Vertex_index> ends;
+  for (const Mesh::Vertex_index v : mesh.vertices()) {
+    ends.clear();
+    for (const Mesh::Halfedge_index h : CGAL::halfedges_around_source(v, mesh))
+      ends.push_back(mesh.target(h));
+    std::sort(ends.begin(), ends.end());
+    if (std::adjacent_find(ends.begin(), ends.end()) != ends.end())
+      throw file_error(path, "the triangulation of its " + std::to_string(non_triangles) +
+                                 " polygons of more than 3 corners joins two vertices by two edges (a "
+                                 "polygon's diagonal is an edge of another polygon); split them into "
+                                 "triangles before reading");
+  }
   // The triangulation of a face removes it and adds its triangles: without this, a mesh read from a
   // pentagon could not be written (found by fuzz_repair_mesh). Vertices are not removed: their order stays.
   mesh.collect_garbage();
