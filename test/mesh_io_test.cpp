@@ -564,8 +564,11 @@ TEST(MeshIo, SelfOverlappingPolygonsFoundByFuzzingGiveAValidMeshOrAMessage) {
   // Inputs found by the fuzz targets (test/fuzz): polygons of 5 and more corners that fold over themselves.
   // CGAL's constrained-Delaunay triangulation of such a face bound a reference to a null face (UBSan,
   // fuzz_read_stl) or left faces whose halfedges never close, so that `prominent info` looped for ever
-  // (fuzz_read_obj); such faces are now filled as holes, and a mesh that is still not valid is refused.
-  for (const std::string name : {"fuzz_self_overlapping_facet.stl", "fuzz_self_overlapping_face.obj"}) {
+  // (fuzz_read_obj); such faces are now filled as holes, and a mesh that is still not valid is refused. The
+  // third is simple in rounded plane coordinates but not in the projection CGAL uses, where its
+  // triangulation read an uninitialised flag (UBSan, fuzz_repair_mesh): simplicity is now also checked there.
+  for (const std::string name : {"fuzz_self_overlapping_facet.stl", "fuzz_self_overlapping_face.obj",
+                                 "fuzz_projection_not_simple.off"}) {
     SCOPED_TRACE(name);
     const std::string path = data_dir + "/" + name;
     Mesh mesh;

@@ -4,10 +4,12 @@
 
 #include "polygon_soup.h"
 
+#include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Projection_traits_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -86,7 +88,13 @@ bool is_simple_face(Mesh::Face_index f, const Mesh& mesh) {
       if (CGAL::do_intersect(edge(i), edge(j))) return false;
     }
   }
-  return true;
+  // and simple in the projection the triangulation itself uses (exact predicates on the 3D points along
+  // the face normal): the rounded plane coordinates above can call a polygon simple that CGAL's
+  // projection does not, and its triangulation then read an uninitialised flag (UBSan, found by
+  // fuzz_repair_mesh)
+  std::vector<Kernel::Point_3> points;
+  for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) points.push_back(mesh.point(v));
+  return CGAL::is_simple_2(points.begin(), points.end(), CGAL::Projection_traits_3<Kernel>(normal));
 }
 
 /// builds `mesh` from a soup that is a valid polygon mesh and triangulates it; returns the number of
