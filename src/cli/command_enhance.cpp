@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -54,14 +55,18 @@ const std::map<Flow_stop_reason, std::string> stop_reason_texts{
     {Flow_stop_reason::negligible_steps, "negligible steps"},
     {Flow_stop_reason::iteration_limit, "iteration limit"}};
 
-/// returns the iteration count of `option` from "auto" or a non-negative integer; throws `Usage_error`.
-int parse_iterations(const std::string& text, const std::string& option) {
+/// returns the iteration count of `option` from "auto" or an integer from 0 to `maximum`; throws
+/// `Usage_error`.
+int parse_iterations(const std::string& text, const std::string& option,
+                     int maximum = std::numeric_limits<int>::max()) {
   if (text == "auto") return automatic_iterations;
   int value = -1;
   const char* last = text.data() + text.size();
   const auto [end, error] = std::from_chars(text.data(), last, value);
   if (text.empty() || error != std::errc() || end != last || value < 0)
     throw Usage_error("invalid " + option + " '" + text + "': expected auto or a non-negative integer");
+  if (value > maximum)
+    throw Usage_error("invalid " + option + " '" + text + "': at most " + std::to_string(maximum));
   return value;
 }
 
@@ -192,13 +197,10 @@ void run_enhance(const Enhance_options& options) {
   if (!options.normal_scale.empty()) settings.normal_scale = parse_length(options.normal_scale);
   settings.flow_iterations = parse_iterations(options.flow_iterations, "--flow-iterations");
   settings.normal_iterations = parse_iterations(options.normal_iterations, "--normal-iterations");
-  settings.bilateral_iterations = parse_iterations(options.bilateral_iterations, "--bilateral-iterations");
-  settings.tangential_iterations = parse_iterations(options.tangential_iterations, "--tangential-iterations");
-  if (settings.tangential_iterations > 1000)
-    throw Usage_error("invalid --tangential-iterations '" + options.tangential_iterations +
-                      "': at most 1000");
-  if (settings.bilateral_iterations > 1000)
-    throw Usage_error("invalid --bilateral-iterations '" + options.bilateral_iterations + "': at most 1000");
+  settings.bilateral_iterations =
+      parse_iterations(options.bilateral_iterations, "--bilateral-iterations", 1000);
+  settings.tangential_iterations =
+      parse_iterations(options.tangential_iterations, "--tangential-iterations", 1000);
   const auto [has_bilateral, has_flow] = parse_steps(options.steps);
   if (!has_bilateral) settings.bilateral_iterations = 0;
   if (!has_flow) settings.flow_iterations = 0;

@@ -76,30 +76,24 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
   }
   result.field_seconds = seconds_since(start);
 
-  // the input's noise, estimated once for every step that derives a parameter from it
-  const auto scan = [&]() -> const Scan_estimates& {
-    if (result.scan.number_of_samples == 0) {
-      Scan_estimate_settings scan_settings;
-      scan_settings.threads = settings.threads;
-      result.scan = estimate_scan(mesh, scan_settings);
-    }
-    return result.scan;
-  };
+  // the input's noise, estimated once, before any step moves it, when a step derives a parameter from it;
   // a scan without measurable noise is neither relaxed nor filtered (benchmark/RESULTS-enhance.md, "Clean
   // scans")
-  const auto is_quiet = [&] { return scan().noise < Noise_adapted_scales::quiet_noise; };
-  // of the input, before any step moves it
   if ((settings.tangential_iterations == automatic_iterations && settings.bilateral_iterations != 0) ||
       settings.bilateral_iterations == automatic_iterations ||
-      (is_normal_filter && settings.normal_iterations == automatic_iterations))
-    scan();
+      (is_normal_filter && settings.normal_iterations == automatic_iterations)) {
+    Scan_estimate_settings scan_settings;
+    scan_settings.threads = settings.threads;
+    result.scan = estimate_scan(mesh, scan_settings);
+  }
+  const bool is_quiet = result.scan.noise < Noise_adapted_scales::quiet_noise;
 
   internal::Relief_enhancer enhancer(mesh, is_constrained, settings.threads, settings.do_safety_check, l);
   start = Clock::now();
   result.tangential_iterations = settings.tangential_iterations;
   if (result.tangential_iterations == automatic_iterations)
     result.tangential_iterations =
-        settings.bilateral_iterations == 0 || is_quiet() ? 0 : automatic_tangential_iterations;
+        settings.bilateral_iterations == 0 || is_quiet ? 0 : automatic_tangential_iterations;
   if (result.tangential_iterations > 0)
     enhancer.relax_tangentially(result.tangential_iterations, tangential_step);
   if (is_normal_filter && settings.bilateral_iterations != 0) {
@@ -123,7 +117,7 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     int iterations = 0;
     if (settings.normal_iterations == automatic_iterations) {
       // the discrepancy principle: filter until the fitted surface is as far from the input as the noise
-      const double target = settings.normal_discrepancy * scan().noise * l;
+      const double target = settings.normal_discrepancy * result.scan.noise * l;
       double previous = 0;
       std::vector<Eigen::Vector3d> previous_fit = mesh.points;
       while (iterations < automatic_normal_iteration_limit) {
@@ -153,7 +147,7 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
         internal::normal_discrepancy(mesh, mesh.points, original, is_constrained, settings.threads) / l;
   } else {
     int iterations = settings.bilateral_iterations;
-    if (iterations == automatic_iterations) iterations = is_quiet() ? 0 : automatic_bilateral_iterations;
+    if (iterations == automatic_iterations) iterations = is_quiet ? 0 : automatic_bilateral_iterations;
     result.bilateral =
         enhancer.filter(iterations, sigma_c, is_prominent ? &directions : nullptr, mu, is_one_ring);
   }
