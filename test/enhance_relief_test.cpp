@@ -416,6 +416,36 @@ TEST(EnhanceRelief, FlipsNoFaceAndCreatesNoSelfIntersection) {
   }
 }
 
+TEST(EnhanceRelief, UnfoldsFacesThatNoiseAlongTheSurfaceFolded) {
+  // a plane whose vertices the noise pushed along it as far as along its normal (0.4 l each way): many
+  // faces face downwards. The safety check lets a folded face unfold, never an unfolded one fold, so the
+  // enhancement at its defaults leaves hardly any face folded and creates no self-intersection (with the
+  // rule of earlier versions, that no face may turn against its own input normal, most stayed folded)
+  Mesh mesh = height_field([](double, double) { return 0.; }, 50);
+  const double l = prominent::internal::median_edge_length(mesh, mesh.points());
+  std::mt19937 random(11);
+  std::normal_distribution<double> noise(0, 0.4 * l);
+  for (Vertex v : mesh.vertices()) {
+    if (mesh.is_border(v)) continue;
+    const Vector3d p = to_eigen(mesh.point(v));
+    mesh.point(v) = Point(p.x() + noise(random), p.y() + noise(random), noise(random));
+  }
+  const auto folded = [](const Mesh& m) {
+    std::size_t count = 0;
+    for (auto f : m.faces())
+      count += face_normal(m, f, [&](Vertex v) { return to_eigen(m.point(v)); }).z() < 0;
+    return count;
+  };
+  const std::size_t folded_before = folded(mesh);
+  const auto intersecting_before = intersecting_pairs(mesh);
+  ASSERT_GT(folded_before, 100u);
+  prominent::enhance_relief(mesh, np::number_of_threads(2));
+  EXPECT_LT(folded(mesh), folded_before / 20) << folded_before << " folded faces before";
+  std::size_t created = 0;
+  for (const auto& pair : intersecting_pairs(mesh)) created += intersecting_before.count(pair) == 0;
+  EXPECT_EQ(created, 0u);
+}
+
 TEST(EnhanceRelief, SafetyCheckHoldsBackMovesThatWouldFlipFaces) {
   // a flow with a huge step along a tilted base normal (vertical moves could not fold a height field) folds
   // the eroded step over itself unless the safety check holds it back

@@ -9,12 +9,13 @@
 // configuration has none, so this terminates. The decisions do not depend on the order of the work, hence not
 // on the number of threads. Connectivity is never touched.
 //
-// [ours] Two more rules guard against folds on noisy scans, where a face's own normal can be tens of
-// degrees off the surface: each face's mollified input normal (the mean of the input normals of the faces
-// around its vertices) stands for the surface, and a move may neither turn a face that faced along it
-// over, nor tilt a face beyond 60 degrees from it (unless the face was tilted farther before the move or
-// in the input). Without the second rule a few faces on the slopes of strongly smoothed eroded steps end
-// standing on the surface (83-96 degrees from it; test `FlipsNoFaceAndCreatesNoSelfIntersection`).
+// [ours] On noisy scans a face's own normal can be tens of degrees off the surface and, with noise along
+// the surface, faces are folded over. What a move may not do is turn a face from facing along the surface to
+// facing against it, the surface being the face's mollified input normal (the mean of the input normals of
+// the faces around its vertices): a folded face may unfold, an unfolded one may not fold. Two stricter rules
+// of earlier versions (no face may turn against its own input normal, none may tilt beyond 60 degrees from
+// the mollified normal) kept folded faces folded and held back most vertices at noise along the surface
+// (benchmark/RESULTS-enhance.md, "Folded faces").
 //
 // Self-intersections are searched between a face and the faces of its 2-ring that share at most a vertex:
 // the moves of one step are a fraction of an edge length, so a new contact can only arise between faces
@@ -36,10 +37,6 @@
 #include <vector>
 
 namespace prominent::internal {
-
-/// a move may not tilt a face farther than acos(this) (60 degrees) from the mollified input normal of its
-/// neighbourhood, unless it was already farther before the move or in the input (see `Move_safety`).
-constexpr double minimal_surface_cosine = 0.5;
 
 /// Applies batches of vertex moves to a mesh without flipping faces or creating self-intersections.
 class Move_safety {
@@ -149,28 +146,26 @@ class Move_safety {
                              point(points[t[0]] + unit));
   }
 
-  // a face flips when its new orientation, against its normal before the move, differs from the old one,
-  // or, against its normal in the input of the run, from the input's (so that small rotations cannot add
-  // up to a turn-over); a new degenerate face counts as flipped. A face degenerate before has no normal.
-  // [ours] On a noisy scan a face's own normal can be tens of degrees off the surface, so a face that faced
-  // the way of the surface around it in the input (its orientation against the mollified input normal of
-  // its neighbourhood) must keep facing that way; a face the noise had folded may unfold.
+  // A face flips when a move turns it from facing along the surface to facing against it, "the surface"
+  // being its mollified input normal; a new degenerate face counts as flipped. [ours] On a noisy scan a
+  // face's own normal can be tens of degrees off the surface, and with noise along the surface faces are
+  // folded over (facing against it): such a face may unfold, and once unfolded it may not fold again. A
+  // face's own normal is the reference only where the mollified one vanishes: it may then turn neither
+  // against its normal before the move nor against its normal in the input (small rotations cannot add
+  // up to a turn-over). A face degenerate before has no normal.
   bool is_flipped(const std::vector<Eigen::Vector3d>& old_points, const std::vector<Eigen::Vector3d>& points,
                   Index f) const {
     const Eigen::Vector3d unit = unit_normal(old_points, f);
     const CGAL::Orientation before = orientation_against(old_points, f, unit);
-    if (before != CGAL::COPLANAR && orientation_against(points, f, unit) != before) return true;
+    if (before == CGAL::COPLANAR) return false;
+    if (orientation_against(points, f, unit) == CGAL::COPLANAR) return true;
     const CGAL::Orientation reference = reference_orientations_[f];  // the sign of "facing along"
-    if (reference != CGAL::COPLANAR && surface_orientations_[f] == reference &&
-        orientation_against(points, f, surface_normals_[f]) != reference)
-      return true;
-    if (reference != CGAL::COPLANAR && !surface_normals_[f].isZero()) {  // standing up (see the header)
-      const double cosine = unit_normal(points, f).dot(surface_normals_[f]);
-      if (cosine < minimal_surface_cosine && cosine < unit_normal(old_points, f).dot(surface_normals_[f]) &&
-          cosine < reference_normals_[f].dot(surface_normals_[f]))
-        return true;
-    }
-    return reference != CGAL::COPLANAR && orientation_against(points, f, reference_normals_[f]) != reference;
+    if (reference == CGAL::COPLANAR) return orientation_against(points, f, unit) != before;
+    if (surface_orientations_[f] != CGAL::COPLANAR)
+      return orientation_against(points, f, surface_normals_[f]) != reference &&
+             orientation_against(old_points, f, surface_normals_[f]) == reference;
+    return orientation_against(points, f, unit) != before ||
+           orientation_against(points, f, reference_normals_[f]) != reference;
   }
 
   static bool boxes_overlap(const std::vector<Eigen::Vector3d>& points, const std::array<Index, 3>& s,
