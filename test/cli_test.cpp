@@ -576,16 +576,28 @@ TEST(CliEnhance, WritesTheMeshWithItsVerticesAndFacesInEveryFormat) {
     const Cli_run run = directory.run("enhance " + quote(input) + " -o " + quote(output) + " --threads 2");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_TRUE(std::regex_search(
-        run.err, std::regex("step 1: prominent bilateral filter, sigma_c = "
-                            "[0-9.e+-]+ \\([0-9.]+ l\\), 4 iterations \\(auto\\), over a ball "
-                            "of 2 sigma_c, each "
-                            "followed by an inflating pass \\(mu = 1\\)\n")))
+        run.err, std::regex("step 1: guided normal filter, sigma_s = [0-9.e+-]+ \\(0.6 l\\), sigma_r = 0.35, "
+                            "iterations until the fitted surface is 1 x the estimated noise from the input")))
         << run.err;
     for (const std::string expected :
-         {"step 2: inverse-curvature flow, tau = ", "field (computed once", "field solve: converged",
-          "bilateral: ", "flow: ", "frozen ", "safety check: ", "largest move of a vertex", "timings: read",
-          "wrote"})
+         {"step 2: flow off (--steps bilateral,flow", "field (computed once", "field solve: converged",
+          "noise (estimated from ", "normal filter: ", "safety check: ", "largest move of a vertex",
+          "timings: read", "wrote"})
       EXPECT_NE(run.err.find(expected), std::string::npos) << expected << " in\n" << run.err;
+    if (extension == ".ply") {  // the paper's two steps, asked for
+      const Cli_run paper = directory.run("enhance " + quote(input) + " -o " + quote(output) +
+                                          " --threads 2 --filter prominent --steps bilateral,flow");
+      ASSERT_EQ(paper.exit_code, 0) << paper.err;
+      EXPECT_TRUE(std::regex_search(
+          paper.err, std::regex("step 1: prominent bilateral filter, sigma_c = "
+                                "[0-9.e+-]+ \\([0-9.]+ l\\), 4 iterations \\(auto\\), over a ball "
+                                "of 2 sigma_c, each "
+                                "followed by an inflating pass \\(mu = 1\\)\n")))
+          << paper.err;
+      for (const std::string expected : {"step 2: inverse-curvature flow, tau = ", "at most 5 iterations",
+                                         "bilateral: ", "flow: ", "frozen "})
+        EXPECT_NE(paper.err.find(expected), std::string::npos) << expected << " in\n" << paper.err;
+    }
     EXPECT_EQ(read_file(input), original);
     if (extension == ".stl") continue;  // STL does not keep shared vertices: read back, it is a soup
     prominent::io::Mesh enhanced;
@@ -606,7 +618,7 @@ TEST(CliEnhance, FleishmanFilterAloneAndFlowAloneRun) {
                     " --filter fleishman --steps bilateral --sigma-c 1.2 --bilateral-iterations 2");
   ASSERT_EQ(fleishman.exit_code, 0) << fleishman.err;
   for (const std::string expected : {"step 1: fleishman bilateral filter, sigma_c = 1.2, 2 iterations",
-                                     "step 2: flow skipped", "bilateral: 2 iterations"})
+                                     "step 2: flow off", "bilateral: 2 iterations"})
     EXPECT_NE(fleishman.err.find(expected), std::string::npos) << expected << " in\n" << fleishman.err;
   EXPECT_EQ(fleishman.err.find("field (computed"), std::string::npos)
       << "Fleishman needs no field: " << fleishman.err;

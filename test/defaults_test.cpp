@@ -93,6 +93,7 @@ std::map<std::string, Code_default> code_defaults() {
       {"Enhance_settings::inflation_factor", of(enhance.inflation_factor)},
       {"Enhance_settings::pre_smoothing_iterations", of(enhance.pre_smoothing_iterations)},
       {"Enhance_settings::flow_iterations", of(enhance.flow_iterations)},
+      {"prominent::default_flow_iterations", of(double(prominent::default_flow_iterations))},
       {"Enhance_settings::flow_step", of(enhance.flow_step)},
       {"Enhance_settings::flow_step_cap", of(enhance.flow_step_cap)},
       {"Enhance_settings::height_range_radius", of(enhance.height_range_radius)},
@@ -153,9 +154,15 @@ TEST(Defaults, ReadmeStatesTheCodeDefaults) {
   const prominent::Enhance_settings enhance;
   for (const std::string& stated :
        {phrase("`sigma_c = S`, default %g l", enhance.filter_scale.value),
-        phrase("`N` iterations, default `auto`: %d", prominent::automatic_bilateral_iterations),
+        phrase("`--bilateral-iterations N`, default `auto`: %d", prominent::automatic_bilateral_iterations),
         phrase("default `MU` = %g", enhance.inflation_factor),
-        phrase("`tau = T l`, default %g l²", enhance.flow_step.value)})
+        phrase("`tau = T l`, default %g l²", enhance.flow_step.value),
+        phrase("at most `--flow-iterations` iterations, default %d", prominent::default_flow_iterations),
+        phrase("spatial sigma `--normal-scale`, default %g l", enhance.normal_scale.value),
+        phrase("`--normal-along A` times wider along the field's feature curves, default %g",
+               enhance.normal_along_factor),
+        phrase("range sigma `--normal-range`, default %g", enhance.normal_range_sigma),
+        phrase("`--vertex-iterations` times (default %d)", enhance.vertex_iterations)})
     EXPECT_NE(readme.find(stated), std::string::npos) << "README: " << stated;
 
   const prominent::Along_field_settings along;

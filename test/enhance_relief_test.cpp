@@ -104,15 +104,25 @@ TEST(EnhanceRelief, KeepsAPlanePlanar) {
   // the filter and the curvature of the flow are zero up to rounding)
   const Vector3d normal = Vector3d(0.3, -0.2, 1).normalized();
   Mesh mesh = height_field([](double x, double y) { return -0.3 * x + 0.2 * y; }, 40);
-  // (a clean plane: the automatic filter would not run, so its iterations are given)
-  const prominent::Enhancement_result result = prominent::enhance_relief(mesh, np::bilateral_iterations(4));
+  // (a clean plane: the automatic filters would not run, so their iterations are given)
+  Mesh normal_filtered = mesh;
+  const prominent::Enhancement_result result =
+      prominent::enhance_relief(mesh, np::filter_kind(prominent::Bilateral_filter_kind::prominent)
+                                          .bilateral_iterations(4)
+                                          .flow_iterations(prominent::default_flow_iterations));
   EXPECT_TRUE(result.field.is_solved);
   EXPECT_EQ(result.bilateral.iterations, 4);
   for (Vertex v : mesh.vertices()) EXPECT_NEAR(to_eigen(mesh.point(v)).dot(normal), 0., 1e-12);
+  EXPECT_EQ(prominent::enhance_relief(normal_filtered, np::normal_iterations(4)).bilateral.iterations, 4);
+  for (Vertex v : normal_filtered.vertices())
+    EXPECT_NEAR(to_eigen(normal_filtered.point(v)).dot(normal), 0., 1e-12);
 }
 
 TEST(EnhanceRelief, AutomaticFilterLeavesACleanScanUnfilteredAndFiltersANoisyOne) {
   // the default `bilateral_iterations` is automatic: no filter below 0.05 l of estimated noise, 4 above
+  // (the prominent filter, then the flow)
+  const auto prominent_then_flow = np::filter_kind(prominent::Bilateral_filter_kind::prominent)
+                                       .flow_iterations(prominent::default_flow_iterations);
   for (const double noise : {0.0, 0.2}) {
     SCOPED_TRACE(noise);
     const auto relief =
@@ -120,10 +130,10 @@ TEST(EnhanceRelief, AutomaticFilterLeavesACleanScanUnfilteredAndFiltersANoisyOne
     Mesh mesh = relief_mesh(relief, relief.input_positions);
     const auto flow_only = [&] {
       Mesh copy = mesh;
-      prominent::enhance_relief(copy, np::bilateral_iterations(0));
+      prominent::enhance_relief(copy, prominent_then_flow.bilateral_iterations(0));
       return copy;
     }();
-    const prominent::Enhancement_result result = prominent::enhance_relief(mesh);
+    const prominent::Enhancement_result result = prominent::enhance_relief(mesh, prominent_then_flow);
     EXPECT_GT(result.scan.number_of_samples, 0u);
     if (noise == 0) {
       EXPECT_LT(result.scan.noise, prominent::Noise_adapted_scales::quiet_noise);
@@ -173,6 +183,44 @@ TEST(EnhanceRelief, TangentialRelaxationEvensOutTheSamplingInTheSurface) {
   for (Vertex v : cap.vertices()) EXPECT_NEAR(to_eigen(cap.point(v)).norm(), radius, 0.02 * l);
 }
 
+/// a vertex map returning the same number for every vertex.
+struct Constant_scalar_map {
+  using key_type = Vertex;
+  using value_type = double;
+  using reference = double;
+  using category = boost::readable_property_map_tag;
+  double value;
+  friend double get(const Constant_scalar_map& map, Vertex) { return map.value; }
+};
+
+TEST(EnhanceRelief, TangentialRelaxationMovesFeatureVerticesAlongTheFeatureOnly) {
+  // a roof crease along y: with the prominent direction across it (x) and the feature weight 1, the
+  // relaxation moves no vertex across the crease (its x is kept exactly) and still evens the sampling
+  // along it; with the weight 0 it moves vertices across as well
+  const auto roof = [](double x, double) { return -std::abs(x); };
+  const auto relax = [&](double beta) {
+    Mesh mesh = height_field(roof, 30);
+    prominent::enhance_relief(mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(1, 0, 0)})
+                                        .beta_map(Constant_scalar_map{beta})
+                                        .tangential_iterations(3)
+                                        .bilateral_iterations(0)
+                                        .flow_iterations(0));
+    return mesh;
+  };
+  const Mesh input = height_field(roof, 30), along = relax(1), free = relax(0);
+  double largest_along = 0, largest_across = 0, largest_free = 0;
+  for (Vertex v : input.vertices()) {
+    const Vector3d p = to_eigen(input.point(v)), a = to_eigen(along.point(v)), f = to_eigen(free.point(v));
+    largest_across = std::max(largest_across, std::abs(a.x() - p.x()));
+    largest_along = std::max(largest_along, std::abs(a.y() - p.y()));
+    largest_free = std::max(largest_free, std::abs(f.x() - p.x()));
+  }
+  const double l = prominent::internal::median_edge_length(input, input.points());
+  EXPECT_EQ(largest_across, 0.);
+  EXPECT_GT(largest_along, 0.05 * l);
+  EXPECT_GT(largest_free, 0.05 * l);
+}
+
 TEST(EnhanceRelief, TangentialRelaxationRunsWithTheAutomaticFilterOnly) {
   const auto relief =
       prominent::synthetic::generate_preset_relief("plane_rosette_letters", 6000, 0.2, false, 3);
@@ -190,23 +238,36 @@ TEST(EnhanceRelief, NoisyReliefGetsLowerNormalErrorThanInputAndFleishman) {
     const Mesh input = relief_mesh(relief, relief.input_positions);
     Mesh prominent_filtered = input, fleishman = input, enhanced = input;
     // the same sigma_c and iterations for both
-    prominent::enhance_relief(
-        prominent_filtered,
-        np::filter_scale(prominent::edge_lengths(1.5)).bilateral_iterations(3).flow_iterations(0));
+    prominent::enhance_relief(prominent_filtered, np::filter_kind(prominent::Bilateral_filter_kind::prominent)
+                                                      .filter_scale(prominent::edge_lengths(1.5))
+                                                      .bilateral_iterations(3)
+                                                      .flow_iterations(0));
     prominent::enhance_relief(fleishman, np::filter_kind(prominent::Bilateral_filter_kind::fleishman)
                                              .filter_scale(prominent::edge_lengths(1.5))
                                              .bilateral_iterations(3)
                                              .flow_iterations(0));
-    prominent::enhance_relief(enhanced);
+    Mesh defaults = input;
+    prominent::enhance_relief(enhanced, np::filter_kind(prominent::Bilateral_filter_kind::prominent)
+                                            .flow_iterations(prominent::default_flow_iterations));
+    prominent::enhance_relief(defaults);
     const double input_error = mean_normal_error(input, relief.clean_positions);
     const double prominent_error = mean_normal_error(prominent_filtered, relief.clean_positions);
     const double fleishman_error = mean_normal_error(fleishman, relief.clean_positions);
     const double enhanced_error = mean_normal_error(enhanced, relief.clean_positions);
+    const double defaults_error = mean_normal_error(defaults, relief.clean_positions);
     SCOPED_TRACE(family);
     EXPECT_LT(prominent_error, 0.6 * input_error);
     EXPECT_LT(prominent_error, fleishman_error);
     EXPECT_LT(enhanced_error, 0.6 * input_error);
     EXPECT_LT(enhanced_error, fleishman_error);
+    // the default (the guided normal filter) on the plane; on the sphere it trails this Fleishman filter
+    // (7.75 against 7.55 degrees): benchmark/RESULTS-enhance.md, "The default first stage"
+    EXPECT_LT(defaults_error, 0.6 * input_error);
+    if (std::string(family) == "plane_rosette_letters") {
+      EXPECT_LT(defaults_error, fleishman_error);
+    }
+    std::printf("%s: defaults %.2f, fleishman %.2f, prominent + flow %.2f\n", family, defaults_error,
+                fleishman_error, enhanced_error);
   }
 }
 
@@ -339,6 +400,7 @@ TEST(InverseCurvatureFlow, LeavesAFlatNoisyRegionInsideItsHeightRange) {
   const auto result =
       prominent::enhance_relief(mesh, np::height_range_radius(prominent::absolute_length(3 * l))
                                           .bilateral_iterations(0)
+                                          .flow_iterations(prominent::default_flow_iterations)
                                           .pre_smoothing_iterations(0))
           .flow;
   EXPECT_NE(result.stop_reason, prominent::Flow_stop_reason::not_run);
@@ -391,29 +453,36 @@ std::set<std::pair<std::size_t, std::size_t>> intersecting_pairs(const Mesh& mes
 TEST(EnhanceRelief, FlipsNoFaceAndCreatesNoSelfIntersection) {
   // (at 0.5 l, ~37 of 30k faces end more than 90 degrees from the clean normal although neither the input
   // nor any iteration turned them over: their noisy input normal was already tens of degrees off)
-  for (double noise : {0.15, 0.3}) {
-    const auto relief =
-        prominent::synthetic::generate_preset_relief("cylinder_rings_strokes", 15000, noise, true, 5);
-    Mesh mesh = relief_mesh(relief, relief.input_positions);
-    const auto intersecting_before = intersecting_pairs(mesh);  // strong noise can fold the input already
-    const std::vector<Vector3d> before = positions(mesh);
-    prominent::enhance_relief(mesh);
-    // no face turns over against the clean surface unless the noise had already turned it over (the
-    // safety check bounds each iteration's rotation; faces folded by strong noise are unfolded)
-    std::size_t flipped = 0;
-    for (auto f : mesh.faces()) {
-      const Vector3d truth =
-          face_normal(mesh, f, [&](Vertex v) { return relief.clean_positions[std::size_t(v)]; });
-      const Vector3d input = face_normal(mesh, f, [&](Vertex v) { return before[std::size_t(v)]; });
-      const Vector3d output = face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); });
-      flipped += input.dot(truth) > 0 && !(output.dot(truth) > 0);
+  // the defaults and the prominent filter with the flow, the steps that move vertices farthest
+  for (const bool is_default : {true, false})
+    for (double noise : {0.15, 0.3}) {
+      SCOPED_TRACE(is_default ? "defaults" : "prominent filter and flow");
+      const auto relief =
+          prominent::synthetic::generate_preset_relief("cylinder_rings_strokes", 15000, noise, true, 5);
+      Mesh mesh = relief_mesh(relief, relief.input_positions);
+      const auto intersecting_before = intersecting_pairs(mesh);  // strong noise can fold the input already
+      const std::vector<Vector3d> before = positions(mesh);
+      if (is_default)
+        prominent::enhance_relief(mesh);
+      else
+        prominent::enhance_relief(mesh, np::filter_kind(prominent::Bilateral_filter_kind::prominent)
+                                            .flow_iterations(prominent::default_flow_iterations));
+      // no face turns over against the clean surface unless the noise had already turned it over (the
+      // safety check bounds each iteration's rotation; faces folded by strong noise are unfolded)
+      std::size_t flipped = 0;
+      for (auto f : mesh.faces()) {
+        const Vector3d truth =
+            face_normal(mesh, f, [&](Vertex v) { return relief.clean_positions[std::size_t(v)]; });
+        const Vector3d input = face_normal(mesh, f, [&](Vertex v) { return before[std::size_t(v)]; });
+        const Vector3d output = face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); });
+        flipped += input.dot(truth) > 0 && !(output.dot(truth) > 0);
+      }
+      EXPECT_EQ(flipped, 0u);
+      std::size_t created = 0;
+      for (const auto& pair : intersecting_pairs(mesh)) created += intersecting_before.count(pair) == 0;
+      EXPECT_EQ(created, 0u);
+      EXPECT_EQ(mesh.number_of_vertices(), before.size());
     }
-    EXPECT_EQ(flipped, 0u);
-    std::size_t created = 0;
-    for (const auto& pair : intersecting_pairs(mesh)) created += intersecting_before.count(pair) == 0;
-    EXPECT_EQ(created, 0u);
-    EXPECT_EQ(mesh.number_of_vertices(), before.size());
-  }
 }
 
 TEST(EnhanceRelief, UnfoldsFacesThatNoiseAlongTheSurfaceFolded) {
@@ -480,9 +549,15 @@ TEST(EnhanceRelief, DoesNotDependOnTheNumberOfThreads) {
   const auto relief =
       prominent::synthetic::generate_preset_relief("sphere_meander_rings", 8000, 0.3, false, 6);
   Mesh one = relief_mesh(relief, relief.input_positions), two = one;
+  Mesh flow_one = one, flow_two = one;
   prominent::enhance_relief(one, np::number_of_threads(1));
   prominent::enhance_relief(two, np::number_of_threads(2));
   for (Vertex v : one.vertices()) ASSERT_EQ(to_eigen(one.point(v)), to_eigen(two.point(v)));
+  const auto with_flow = np::filter_kind(prominent::Bilateral_filter_kind::prominent)
+                             .flow_iterations(prominent::default_flow_iterations);
+  prominent::enhance_relief(flow_one, with_flow.number_of_threads(1));
+  prominent::enhance_relief(flow_two, with_flow.number_of_threads(2));
+  for (Vertex v : flow_one.vertices()) ASSERT_EQ(to_eigen(flow_one.point(v)), to_eigen(flow_two.point(v)));
 }
 
 TEST(ProminentBilateralFilter, FleishmanKindIgnoresTheField) {
@@ -549,7 +624,10 @@ TEST(ProminentBilateralFilter, InflatingPassDoesNotRaiseAKnifeEdge) {
   const Mesh input = mesh;
   const prominent::Bilateral_filter_result result =
       prominent::enhance_relief(
-          mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(0, 1, 0)}).flow_iterations(0))
+          mesh, np::prominent_direction_map(Constant_vector_map{Vector_3(0, 1, 0)})
+                    .filter_kind(prominent::Bilateral_filter_kind::prominent)
+                    .bilateral_iterations(prominent::automatic_bilateral_iterations)  // a clean scan
+                    .flow_iterations(0))
           .bilateral;
   const double l = result.median_edge_length;
   double rise = 0;

@@ -204,7 +204,7 @@ struct Enhance_parameters {
   double filter_scale = prominent::Enhance_settings{}.filter_scale.value;
   int bilateral_iterations = prominent::Enhance_settings{}.bilateral_iterations;
   double inflation = prominent::Enhance_settings{}.inflation_factor;
-  int flow_iterations = prominent::Enhance_settings{}.flow_iterations;
+  int flow_iterations = prominent::default_flow_iterations;
   double flow_step = prominent::Enhance_settings{}.flow_step.value;
   double flow_step_cap = prominent::Enhance_settings{}.flow_step_cap.value;
   double height_range_radius = prominent::Enhance_settings{}.height_range_radius.value;
@@ -226,7 +226,8 @@ Score run_enhancement(const Case& c, const Enhance_parameters& p, bool is_full, 
   Mesh mesh = c.input;
   const auto start = std::chrono::steady_clock::now();
   const prominent::Enhancement_result result =
-      prominent::enhance_relief(mesh, np::filter_scale(prominent::edge_lengths(p.filter_scale))
+      prominent::enhance_relief(mesh, np::filter_kind(Bilateral_filter_kind::prominent)
+                                          .filter_scale(prominent::edge_lengths(p.filter_scale))
                                           .bilateral_iterations(p.bilateral_iterations)
                                           .inflation_factor(p.inflation)
                                           .flow_iterations(is_full ? p.flow_iterations : 0)
@@ -246,15 +247,14 @@ Score run_enhancement(const Case& c, const Enhance_parameters& p, bool is_full, 
   return s;
 }
 
-/// runs `enhance_relief` with the guided normal filter at its defaults (automatic iterations) on a copy of
-/// `c`'s input; `is_full`: then the flow at its defaults.
-Score run_normal_filter(const Case& c, bool is_full, int threads) {
+/// runs `enhance_relief` with the filter `kind` at its defaults (the normal filter: automatic iterations)
+/// on a copy of `c`'s input; `is_full`: then the flow, `default_flow_iterations`.
+Score run_filter(const Case& c, Bilateral_filter_kind kind, bool is_full, int threads) {
   Mesh mesh = c.input;
   const auto start = std::chrono::steady_clock::now();
-  const prominent::Enhancement_result result = prominent::enhance_relief(
-      mesh, np::filter_kind(Bilateral_filter_kind::normals)
-                .number_of_threads(threads)
-                .flow_iterations(is_full ? prominent::Enhance_settings{}.flow_iterations : 0));
+  const prominent::Enhancement_result result =
+      prominent::enhance_relief(mesh, np::filter_kind(kind).number_of_threads(threads).flow_iterations(
+                                          is_full ? prominent::default_flow_iterations : 0));
   Score s = score(c, mesh, std::to_string(result.bilateral.iterations) + " it.");
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
@@ -280,8 +280,8 @@ Row evaluate(const Case& c, int threads, bool has_baselines) {
   }
   row.bilateral = run_enhancement(c, Enhance_parameters{}, false, threads);
   row.full = run_enhancement(c, Enhance_parameters{}, true, threads, &row.full_summary);
-  row.normals = run_normal_filter(c, false, threads);
-  row.normals_full = run_normal_filter(c, true, threads);
+  row.normals = run_filter(c, Bilateral_filter_kind::normals, false, threads);
+  row.normals_full = run_filter(c, Bilateral_filter_kind::normals, true, threads);
   return row;
 }
 
@@ -423,11 +423,12 @@ Ours_overrides ours_overrides;
 Score run_defaults(const Case& c, int threads) {
   Mesh mesh = c.input;
   const auto start = std::chrono::steady_clock::now();
-  prominent::enhance_relief(mesh, np::number_of_threads(threads)
-                                      .bilateral_iterations(ours_overrides.bilateral_iterations)
-                                      .flow_iterations(ours_overrides.flow_iterations)
-                                      .tangential_iterations(ours_overrides.tangential_iterations));
-  Score s = score(c, mesh, "defaults");
+  const prominent::Enhancement_result result =
+      prominent::enhance_relief(mesh, np::number_of_threads(threads)
+                                          .bilateral_iterations(ours_overrides.bilateral_iterations)
+                                          .flow_iterations(ours_overrides.flow_iterations)
+                                          .tangential_iterations(ours_overrides.tangential_iterations));
+  Score s = score(c, mesh, std::to_string(result.bilateral.iterations) + " it.");
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }
@@ -442,7 +443,7 @@ struct Validation_row {
   std::uint64_t seed = 0;
   double noise = 0;
   double clean_roughness = 0;  ///< the flat roughness of the truth itself
-  Score input, taubin, fleishman, normal_filter, defaults, normals, normals_flow;
+  Score input, taubin, fleishman, normal_filter, defaults, prominent, prominent_flow;
   double seconds = 0;  ///< the whole case, baselines included
 };
 
@@ -453,8 +454,8 @@ const std::array<std::pair<const char*, Score Validation_row::*>, 3> validation_
      {"bilateral normal*", &Validation_row::normal_filter}}};
 const std::array<std::pair<const char*, Score Validation_row::*>, 3> validation_ours = {
     {{"ours, defaults", &Validation_row::defaults},
-     {"normals, flow off", &Validation_row::normals},
-     {"normals + flow", &Validation_row::normals_flow}}};
+     {"prominent filter", &Validation_row::prominent},
+     {"prominent + flow (the defaults before)", &Validation_row::prominent_flow}}};
 
 /// the best tuned baseline's value of `metric` on `r` (each baseline at its oracle parameters).
 double best_baseline(const Validation_row& r, double Score::*metric) {
@@ -525,15 +526,16 @@ Validation_row evaluate_validation(const std::string& family, double noise, std:
   row.normal_filter =
       cache.get(key, "normal_filter", [&] { return best_bilateral_normal_filter(c, sweeps); });
   row.defaults = run_defaults(c, threads);
-  row.normals = run_normal_filter(c, false, threads);
-  row.normals_flow = run_normal_filter(c, true, threads);
+  row.prominent = run_filter(c, Bilateral_filter_kind::prominent, false, threads);
+  row.prominent_flow = run_filter(c, Bilateral_filter_kind::prominent, true, threads);
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(
       stderr,
       "enhance_quality: %s, seed %llu, noise %g: %.0f s; normal error best baseline %.2f, ours %.2f / "
       "%.2f / %.2f\n",
       family.c_str(), static_cast<unsigned long long>(seed), noise, row.seconds,
-      best_baseline(row, &Score::normal), row.defaults.normal, row.normals.normal, row.normals_flow.normal);
+      best_baseline(row, &Score::normal), row.defaults.normal, row.prominent.normal,
+      row.prominent_flow.normal);
   return row;
 }
 
@@ -587,14 +589,14 @@ void print_validation_seed(const std::vector<Validation_row>& rows, std::uint64_
   }
   std::printf(
       "\n#### The tuned baselines' parameters and ours' iterations and times\n\n| family | noise | Taubin* | "
-      "Fleishman* | bilateral normal* | normals: iterations (flow off / with flow) | time (s): defaults / "
-      "normals / normals + flow | case time (s) |\n|---|---|---|---|---|---|---|---|\n");
+      "Fleishman* | bilateral normal* | iterations: ours, defaults / prominent + flow | time (s): defaults / "
+      "prominent / prominent + flow | case time (s) |\n|---|---|---|---|---|---|---|---|\n");
   for (const Validation_row& r : rows)
     std::printf("| %s | %.2f | %s | %s | %s | %s / %s | %.1f / %.1f / %.1f | %.0f |\n", r.family.c_str(),
                 r.noise, r.taubin.parameters.c_str(), r.fleishman.parameters.c_str(),
-                r.normal_filter.parameters.c_str(), r.normals.parameters.c_str(),
-                r.normals_flow.parameters.c_str(), r.defaults.seconds, r.normals.seconds,
-                r.normals_flow.seconds, r.seconds);
+                r.normal_filter.parameters.c_str(), r.defaults.parameters.c_str(),
+                r.prominent_flow.parameters.c_str(), r.defaults.seconds, r.prominent.seconds,
+                r.prominent_flow.seconds, r.seconds);
   // the summary: on how many cases each of ours beats every tuned baseline
   std::size_t noisy = 0;
   for (const Validation_row& r : rows) noisy += r.noise > 0 ? 1 : 0;
@@ -709,9 +711,10 @@ void run_validation(const std::vector<std::string>& families, const std::vector<
       "scheme, then Sun et al. 2007's vertex update, border fixed; sigma_s the mean centroid spacing, "
       "sigma_r "
       "%s, %s normal iterations, %s vertex iterations). Ours at the library's defaults: `enhance_relief` "
-      "(the "
-      "full pipeline), `filter_kind = normals` with `flow_iterations = 0`, and `filter_kind = normals` with "
-      "the flow. Margin: ours minus the best tuned baseline of that metric (negative: ours better; **no**: "
+      "(the guided normal filter steered by the field, no flow), `filter_kind = prominent` (the paper's "
+      "filter, no flow), and `filter_kind = prominent` with `default_flow_iterations` of the flow (the "
+      "defaults before issue 11's last change). Margin: ours minus the best tuned baseline of that metric "
+      "(negative: ours better; **no**: "
       "not "
       "better)\n",
       vertices, join(sweeps.taubin_iterations).c_str(), join(fleishman_scales).c_str(),

@@ -1,7 +1,9 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
-// `prominent enhance MESH -o OUT.{ply,off,obj,stl}`: relief enhancement (paper §4, doc/method.md §8): the
-// prominent bilateral filter, then the inverse-curvature flow with its stopping rule. The output keeps the
-// vertex order and the faces of the mesh read.
+// `prominent enhance MESH -o OUT.{ply,off,obj,stl}`: relief enhancement (paper §4, doc/method.md §8): step 1
+// filters the scan (by default the guided normal filter steered by the prominent field; the paper's
+// prominent bilateral filter with --filter prominent), step 2, when --steps asks for it, is the
+// inverse-curvature flow with its stopping rule. The output keeps the vertex order and the faces of the mesh
+// read.
 
 #include "field_chain.h"
 
@@ -24,9 +26,7 @@ struct Enhance_options {
   Field_chain_options field;
   Enhance_settings settings;  ///< the library's defaults; lengths and names set from the text
   std::string filter_scale, flow_step, flow_step_cap, height_range_radius, normal_scale;
-  std::string flow_iterations = settings.flow_iterations == automatic_iterations
-                                    ? std::string("auto")
-                                    : std::to_string(settings.flow_iterations);
+  std::string flow_iterations = std::to_string(default_flow_iterations);  ///< when --steps asks for it
   std::string tangential_iterations = settings.tangential_iterations == automatic_iterations
                                           ? std::string("auto")
                                           : std::to_string(settings.tangential_iterations);
@@ -36,7 +36,7 @@ struct Enhance_options {
   std::string normal_iterations = settings.normal_iterations == automatic_iterations
                                       ? std::string("auto")
                                       : std::to_string(settings.normal_iterations);
-  std::string steps = "bilateral,flow";
+  std::string steps = "bilateral";  ///< the flow is off by default (`Enhance_settings::flow_iterations`)
   std::string filter;               ///< a key of `filter_names`
   std::string filter_neighborhood;  ///< a key of `neighborhood_names`
   Common_options common;
@@ -103,7 +103,14 @@ void print_parameters(const Messages& messages, const Enhance_settings& settings
                         " of the way to its 1-ring's centroid in its tangent plane"));
   const bool is_automatic = settings.bilateral_iterations == automatic_iterations;
   const int bilateral_iterations = is_automatic ? result.bilateral.iterations : settings.bilateral_iterations;
-  if (settings.bilateral_iterations != 0 && settings.filter_kind == Bilateral_filter_kind::normals) {
+  const bool is_normal_filter = settings.filter_kind == Bilateral_filter_kind::normals;
+  if (is_normal_filter && settings.bilateral_iterations != 0 &&
+      settings.normal_iterations == automatic_iterations &&
+      result.scan.noise < Noise_adapted_scales::quiet_noise) {
+    messages.print(text("step 1: normal filter skipped (auto: the estimated noise, ", result.scan.noise,
+                        " l, is below ", Noise_adapted_scales::quiet_noise,
+                        " l; --normal-iterations N filters anyway)"));
+  } else if (is_normal_filter && settings.bilateral_iterations != 0) {
     line.str("");
     line << "step 1: guided normal filter, sigma_s = " << describe_length(settings.normal_scale, l)
          << ", sigma_r = " << settings.normal_range_sigma << ", ";
@@ -144,7 +151,7 @@ void print_parameters(const Messages& messages, const Enhance_settings& settings
       line << "at most " << settings.flow_iterations << " iterations";
     messages.print(line.str());
   } else {
-    messages.print("step 2: flow skipped");
+    messages.print("step 2: flow off (--steps bilateral,flow runs it, on a relief known to be eroded)");
   }
 }
 
@@ -248,7 +255,8 @@ void run_enhance(const Enhance_options& options) {
 Command add_enhance_command(CLI::App& app) {
   return add_mesh_command<Enhance_options>(
       app, "enhance",
-      "enhance a relief: prominent bilateral filter, then inverse-curvature flow (mesh output)",
+      "enhance a relief: the face normals filtered along the prominent field and the surface fitted to them "
+      "(or the prominent bilateral filter), then, if asked, the inverse-curvature flow (mesh output)",
       "output mesh (.ply, .glb, .off, .obj, .stl), same vertices and faces", run_enhance,
       [](CLI::App& command, Enhance_options& options) {
         Enhance_settings& settings = options.settings;
@@ -271,7 +279,12 @@ Command add_enhance_command(CLI::App& app) {
                         "iteration limit of the flow, or auto: until every vertex is frozen or the steps "
                         "are negligible")
             ->capture_default_str();
-        command.add_option("--steps", options.steps, "the steps to run: bilateral, flow or both")
+        command
+            .add_option(
+                "--steps", options.steps,
+                "the steps to run: bilateral (step 1, whichever --filter), flow (the inverse-curvature "
+                "flow, for a relief known to be eroded: the scan cannot tell an eroded step from a "
+                "rounded one) or both")
             ->capture_default_str();
         command
             .add_option(

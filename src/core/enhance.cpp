@@ -95,7 +95,8 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     result.tangential_iterations =
         settings.bilateral_iterations == 0 || is_quiet ? 0 : automatic_tangential_iterations;
   if (result.tangential_iterations > 0)
-    enhancer.relax_tangentially(result.tangential_iterations, tangential_step);
+    enhancer.relax_tangentially(result.tangential_iterations, tangential_step,
+                                directions.empty() ? nullptr : &directions, betas.empty() ? nullptr : &betas);
   if (is_normal_filter && settings.bilateral_iterations != 0) {
     internal::Normal_filter_parameters parameters;
     parameters.spatial_sigma = settings.normal_scale.resolve(l);
@@ -115,7 +116,9 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
                                             settings.vertex_iterations, is_constrained, settings.threads);
     };
     int iterations = 0;
-    if (settings.normal_iterations == automatic_iterations) {
+    if (settings.normal_iterations == automatic_iterations && is_quiet) {
+      // a clean scan is not filtered, as with the other filters
+    } else if (settings.normal_iterations == automatic_iterations) {
       // the discrepancy principle: filter until the fitted surface is as far from the input as the noise
       const double target = settings.normal_discrepancy * result.scan.noise * l;
       double previous = 0;

@@ -255,8 +255,12 @@ class Relief_enhancer {
   /// moves every interior vertex `step` of the way to the centroid of its 1-ring, in the tangent plane of
   /// its mollified normal only, `iterations` times: a tangential relaxation that evens out the sampling
   /// (faces folded by noise along the surface unfold) without moving the surface to first order. Border
-  /// vertices (fewer faces than neighbours) and constrained vertices stay.
-  void relax_tangentially(int iterations, double step) {
+  /// vertices (fewer faces than neighbours) and constrained vertices stay. With the prominent `directions`
+  /// s and the feature weights `betas`, a vertex on a feature moves along it only (the part of its move
+  /// along s is scaled by 1 - beta), so that the relaxation does not round a crease.
+  void relax_tangentially(int iterations, double step,
+                          const std::vector<Eigen::Vector3d>* directions = nullptr,
+                          const std::vector<double>* betas = nullptr) {
     const std::size_t n = flat_.size();
     std::vector<Eigen::Vector3d> normals, scratch, proposed(n);
     std::vector<std::uint8_t> is_held(n, 0);
@@ -270,7 +274,12 @@ class Relief_enhancer {
         Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
         for (Index k = first; k < last; ++k) centroid += flat_.points[flat_.neighbors[k]];
         const Eigen::Vector3d d = centroid / double(last - first) - flat_.points[i];
-        const Eigen::Vector3d tangent = d - d.dot(normals[i]) * normals[i];
+        Eigen::Vector3d tangent = d - d.dot(normals[i]) * normals[i];
+        if (directions && betas && !(*directions)[i].isZero()) {
+          // on a feature, only along it: the part across (along s) goes with the feature weight
+          const Eigen::Vector3d& s = (*directions)[i];
+          tangent -= std::clamp((*betas)[i], 0., 1.) * tangent.dot(s) * s;
+        }
         if (tangent.allFinite()) proposed[i] += step * tangent;
       });
       apply(proposed, is_held);

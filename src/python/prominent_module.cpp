@@ -462,6 +462,7 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
   iterations("tangential_iterations", settings.tangential_iterations);
   settings.inflation_factor =
       number_in(option(options, "inflation", settings.inflation_factor), "inflation", 0, 2);
+  settings.flow_iterations = default_flow_iterations;  // when `steps` asks for the flow
   iterations("flow_iterations", settings.flow_iterations);
   iterations("normal_iterations", settings.normal_iterations);
   if (options.contains("filter") && !options["filter"].is_none())
@@ -481,7 +482,7 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
   length("flow_step", settings.flow_step);
   length("flow_cap", settings.flow_step_cap);
   length("height_radius", settings.height_range_radius);
-  const std::string steps = option(options, "steps", std::string("bilateral,flow"));
+  const std::string steps = option(options, "steps", std::string("bilateral"));
   {
     bool bilateral = false, flow = false;
     std::stringstream list(steps);
@@ -764,13 +765,16 @@ prominent_curvature``. The prominent
 direction is a line field (v and -v are the same direction). Raises RuntimeError when the solve fails.)doc";
 constexpr const char* enhance_doc =
     R"doc(enhance(vertices, triangles, *, sigma_c="1.75l", bilateral_iterations="auto", inflation=1.0,
-        flow_iterations=5, steps="bilateral,flow", filter="prominent", normal_iterations="auto",
+        flow_iterations=5, steps="bilateral", filter="normals", normal_iterations="auto",
         normal_discrepancy=1.0, normal_scale="0.6l", normal_range=0.35, normal_along=3.0,
         vertex_iterations=10, flow_on_features=False, pre_smoothing=1, flow_step="0.08l",
         flow_cap="0.1l", height_radius="3l", threads=0, **field_options)
 
 Relief enhancement (``prominent enhance``): returns the enhanced vertices, float64 (n, 3), same order;
-the triangles do not change. ``bilateral_iterations``, ``flow_iterations`` and ``normal_iterations`` take ``"auto"``
+the triangles do not change. Step 1 is the guided normal filter steered by the field (``filter="prominent"``:
+the paper's bilateral filter); the inverse-curvature flow runs only when ``steps`` names it
+(``steps="bilateral,flow"``, for a relief known to be eroded). ``bilateral_iterations``, ``flow_iterations``
+and ``normal_iterations`` take ``"auto"``
 (``bilateral_iterations``: 4, or 0 on a scan whose estimated noise is below 0.05 l), and so does
 ``tangential_iterations`` (the relaxation before the filter: 1, or 0 below 0.05 l).)doc";
 constexpr const char* color_doc =

@@ -48,14 +48,20 @@ constexpr int automatic_bilateral_iterations = 4;
 constexpr int automatic_tangential_iterations = 1;
 /// the fraction of the way to its 1-ring's centroid a vertex moves in one tangential iteration.
 constexpr double tangential_step = 0.5;
+/// the flow's iteration limit when it is asked for (`prominent enhance --steps bilateral,flow`).
+constexpr int default_flow_iterations = 5;
 /// the iteration cap of the normal filter's automatic mode.
 constexpr int automatic_normal_iteration_limit = 64;
 
 /// The parameters of the enhancement: the one place of their defaults and meaning. The defaults were
 /// chosen with the synthetic sweep of benchmark/RESULTS-enhance.md (noise 0.3 l, plain and eroded reliefs).
 struct Enhance_settings {
-  /// the bilateral filter of step 1; `fleishman` needs no field.
-  Bilateral_filter_kind filter_kind = Bilateral_filter_kind::prominent;
+  /// the filter of step 1; `fleishman` needs no field. The guided normal filter steered by the field
+  /// (`normals`) is the default: at its defaults it is below both peer denoisers' defaults on the four real
+  /// denoising pairs, where the prominent bilateral filter rounds the CAD creases (Fandisk 2.82 against
+  /// 9.0 degrees), and it beats every tuned baseline on 34 and 32 of the 44 validation cases of seeds 1 and
+  /// 101 (benchmark/RESULTS-enhance.md, "The default first stage").
+  Bilateral_filter_kind filter_kind = Bilateral_filter_kind::normals;
   /// sigma_c of the bilateral filter (doc/method.md §8); neighbours within 2 sigma_c by connectivity;
   /// sigma_s = 0.5 sigma_c and sigma_p = 0.4 sigma_c [paper]. With the inflating pass each iteration
   /// removes noise without sinking plateaus, so a wider filter and more iterations pay: 1.75 l and 4
@@ -87,7 +93,8 @@ struct Enhance_settings {
   /// and fitting the surface to them (`vertex_iterations`); `automatic_iterations`: until the
   /// surface fitted to the filtered normals lies `normal_discrepancy` times the scan's estimated noise
   /// from the input (root mean square along the normals: the discrepancy principle), or stops changing,
-  /// at most `automatic_normal_iteration_limit`.
+  /// at most `automatic_normal_iteration_limit`; none on a scan whose estimated noise is below
+  /// `Noise_adapted_scales::quiet_noise`, as `bilateral_iterations`.
   int normal_iterations = automatic_iterations;
   /// with automatic `normal_iterations`: the distance from the input at which the filter stops, in
   /// standard deviations of the estimated noise (`Scan_estimates::noise`).
@@ -110,8 +117,12 @@ struct Enhance_settings {
   /// is computed on (doc/method.md §8).
   int pre_smoothing_iterations = 1;
   /// iteration limit of the inverse-curvature flow (step 2); 0 skips it; `automatic_iterations` runs it
-  /// until its stopping rule ends it (at most `automatic_flow_iteration_limit`).
-  int flow_iterations = 5;
+  /// until its stopping rule ends it (at most `automatic_flow_iteration_limit`). Off by default: an eroded
+  /// step and a step the maker rounded are the same surface, so the scan cannot tell the flow where to act,
+  /// and where nothing is eroded it costs fidelity (the four real pairs 0.1-2 degrees, every clean validation
+  /// case 0.5-1.1 degrees: benchmark/RESULTS-enhance.md, "The default first stage"). Ask for it, with
+  /// `default_flow_iterations`, on a relief known to be eroded.
+  int flow_iterations = 0;
   /// whether the flow moves only the vertices the field finds on a feature (beta of Eq. 4 above 1/2),
   /// so that flat parts stay as the filter left them; a given `Enhancement_inputs::betas` always does.
   bool is_flow_on_features_only = false;
