@@ -84,8 +84,9 @@ void directions_panels(const Sheet_command_options& options, const Loaded_mesh& 
   }
 }
 
-/// the enhancement and bilateral sheets: the mesh and its enhancements at the defaults of `prominent
-/// enhance`, each run on a copy of the input.
+/// the enhancement and bilateral sheets: the mesh and its enhancements (`prominent enhance` at its
+/// defaults, or the paper's prominent bilateral filter, then each with the flow), each run on a copy of the
+/// input.
 void enhancement_panels(const Sheet_command_options& options, Sheet_kind kind, const Loaded_mesh& loaded,
                         const render::Render_settings& settings, const Messages& messages,
                         std::vector<Sheet_panel>& panels, std::vector<std::string>& labels) {
@@ -109,10 +110,15 @@ void enhancement_panels(const Sheet_command_options& options, Sheet_kind kind, c
     fleishman.flow_iterations = 0;
     stages.push_back({"fleishman", fleishman});
   }
+  // the enhancement sheet: `prominent enhance` at its defaults (step 1 only), then with the flow; the
+  // bilateral sheet: the paper's two steps (Fig. 12-14), its prominent bilateral filter, then the flow
   Enhance_settings first = defaults;
+  if (kind == Sheet_kind::bilateral) first.filter_kind = Bilateral_filter_kind::prominent;
   first.flow_iterations = 0;
-  stages.push_back({kind == Sheet_kind::enhancement ? "first stage" : "after bilateral", first});
-  stages.push_back({"final", defaults});
+  Enhance_settings final = first;
+  final.flow_iterations = default_flow_iterations;
+  stages.push_back({kind == Sheet_kind::enhancement ? "defaults" : "after bilateral", first});
+  stages.push_back({kind == Sheet_kind::enhancement ? "with the flow" : "final", final});
   for (const Stage& stage : stages) {
     Array_mesh mesh = input;
     const Stopwatch clock;
