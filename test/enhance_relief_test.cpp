@@ -271,6 +271,30 @@ TEST(EnhanceRelief, NoisyReliefGetsLowerNormalErrorThanInputAndFleishman) {
   }
 }
 
+TEST(NormalFilter, OutliersDoNotEndTheFilterEarly) {
+  // the discrepancy principle on a noisy plane (0.3 l) with and without 0.3 % of the vertices 3 l off it:
+  // the winsorised distance lets the filter run about as long with the outliers (a plain root mean square
+  // counts each outlier, moved ~3 l by the filter, as 100 vertices moved 0.3 l, and stops early)
+  const auto run = [](bool has_outliers) {
+    Mesh mesh = height_field([](double, double) { return 0.; }, 60);
+    const double l = prominent::internal::median_edge_length(mesh, mesh.points());
+    std::mt19937 random(5);
+    std::normal_distribution<double> noise(0, 0.3 * l);
+    std::uniform_real_distribution<double> uniform(0, 1);
+    for (Vertex v : mesh.vertices()) {
+      Point p = mesh.point(v);
+      const double outlier = has_outliers && uniform(random) < 0.003 ? 3 * l : 0;
+      mesh.point(v) = Point(p.x(), p.y(), noise(random) + outlier);
+    }
+    return prominent::enhance_relief(mesh, np::normal_along_factor(1).number_of_threads(2))
+        .bilateral.iterations;
+  };
+  const int clean = run(false), with_outliers = run(true);
+  EXPECT_GE(clean, 3);
+  // measured: 18 and 15 iterations; with a plain root mean square the outliers stop it at 4
+  EXPECT_GE(with_outliers, 0.7 * clean) << clean << " iterations without the outliers";
+}
+
 TEST(NormalFilter, DenoisesACreaseAndKeepsItSharp) {
   // a roof: two planes meeting at a right angle along x = 0, with Gaussian noise of 0.25 l along z
   const auto roof = [](double x, double) { return -std::abs(x); };

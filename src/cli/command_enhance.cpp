@@ -163,10 +163,10 @@ void print_summary(const Messages& messages, const Enhancement_result& result) {
     messages.print(text("noise (estimated from ", result.scan.number_of_samples,
                         " vertices): ", result.scan.noise, " l (", result.scan.noise * l, ")"));
   if (result.normal_discrepancy > 0)
-    messages.print(text("normal filter: ", bilateral.iterations, " iterations, the fitted surface ",
-                        result.normal_discrepancy, " l from the input (RMS along the normals), largest move ",
-                        bilateral.largest_move / l, " l, ", bilateral.number_of_held_back,
-                        " vertices held back"));
+    messages.print(text(
+        "normal filter: ", bilateral.iterations, " iterations, the fitted surface ",
+        result.normal_discrepancy, " l from the input (RMS along the normals, winsorised), largest move ",
+        bilateral.largest_move / l, " l, ", bilateral.number_of_held_back, " vertices held back"));
   else if (bilateral.iterations > 0)
     messages.print(text("bilateral: ", bilateral.iterations, " iterations, ", bilateral.mean_neighbors,
                         " neighbours per vertex, largest move ", bilateral.largest_move / l, " l, ",

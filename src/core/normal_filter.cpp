@@ -187,18 +187,23 @@ double normal_discrepancy(const Array_mesh& mesh, const std::vector<Eigen::Vecto
                           const std::vector<Eigen::Vector3d>& reference,
                           const std::vector<std::uint8_t>& is_constrained, int threads) {
   const std::size_t n = mesh.size();
-  std::vector<double> squares(n, 0);
+  std::vector<double> offsets(n, -1);  // |offset along the normal|, or -1 for a constrained vertex
   parallel_for_each_index(n, threads, {}, [&](std::size_t i) {
     if (!is_constrained.empty() && is_constrained[i]) return;
     const Eigen::Vector3d normal = area_weighted_vertex_normal(mesh, points, Index(i));
-    const double d = normal.dot(points[i] - reference[i]);
-    squares[i] = d * d;
+    offsets[i] = std::abs(normal.dot(points[i] - reference[i]));
   });
+  offsets.erase(std::remove(offsets.begin(), offsets.end(), -1.), offsets.end());
+  if (offsets.empty()) return 0;
+  // winsorised at 3 robust deviations (1.4826 times the median): an outlier of the input, which the filter
+  // moves far, counts as a vertex moved 3 deviations, not as one moved its whole distance
+  std::vector<double> sorted = offsets;
+  const auto middle = sorted.begin() + std::ptrdiff_t(sorted.size() / 2);
+  std::nth_element(sorted.begin(), middle, sorted.end());
+  const double bound = 3 * 1.482602218505602 * *middle;
   double total = 0;
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (is_constrained.empty() || !is_constrained[i]) total += squares[i], ++count;
-  return count > 0 ? std::sqrt(total / double(count)) : 0.;
+  for (double d : offsets) total += std::min(d, bound) * std::min(d, bound);
+  return std::sqrt(total / double(offsets.size()));
 }
 
 }  // namespace prominent::internal

@@ -71,7 +71,9 @@ std::vector<Eigen::Vector3d> fit_vertices_to_normals(
     int iterations, const std::vector<std::uint8_t>& is_constrained, int threads);
 
 /// returns the root mean square over the vertices of the distance from `points` to `reference` along the
-/// area-weighted vertex normals at `points` (the faces of `mesh`), skipping constrained vertices.
+/// area-weighted vertex normals at `points` (the faces of `mesh`), skipping constrained vertices, each
+/// distance winsorised at 3 robust deviations (1.4826 times their median) so that outliers of the input,
+/// which the filter moves far, do not end it early.
 double normal_discrepancy(const Array_mesh& mesh, const std::vector<Eigen::Vector3d>& points,
                           const std::vector<Eigen::Vector3d>& reference,
                           const std::vector<std::uint8_t>& is_constrained, int threads);

@@ -92,7 +92,8 @@ struct Enhance_settings {
   /// with `filter_kind = normals`: iterations, each filtering the face normals of the current surface once
   /// and fitting the surface to them (`vertex_iterations`); `automatic_iterations`: until the
   /// surface fitted to the filtered normals lies `normal_discrepancy` times the scan's estimated noise
-  /// from the input (root mean square along the normals: the discrepancy principle), or stops changing,
+  /// from the input (root mean square along the normals, each offset winsorised at 3 robust deviations:
+  /// the discrepancy principle, which outliers of the input would otherwise end early), or stops changing,
   /// at most `automatic_normal_iteration_limit`; none on a scan whose estimated noise is below
   /// `Noise_adapted_scales::quiet_noise`, as `bilateral_iterations`.
   int normal_iterations = automatic_iterations;
@@ -208,8 +209,8 @@ struct Enhancement_result {
   double field_seconds = 0, bilateral_seconds = 0, flow_seconds = 0;  ///< wall time of each stage
   Scan_estimates scan;            ///< the input's noise, when a step derived a parameter from it
   int tangential_iterations = 0;  ///< iterations of the tangential relaxation run
-  double normal_discrepancy =
-      0;  ///< with `filter_kind = normals`: RMS distance of the result from the input along the normals, in l
+  double normal_discrepancy = 0;  ///< with `filter_kind = normals`: winsorised RMS distance of the result
+                                  ///< from the input along the normals, in l
 };
 
 namespace core {
