@@ -37,13 +37,19 @@ def test_enhance_equals_cli_bit_for_bit(relief_file, tmp_path):
     noisy, triangles = relief(noise=0.2, seed=3)
     noisy_path = str(tmp_path / "noisy.ply")
     prominent.write_mesh(noisy_path, noisy, triangles)
-    run_cli("enhance", noisy_path, "-o", tmp_path / "enhanced.ply", "--quiet", "--flow-iterations", "3")
+    run_cli("enhance", noisy_path, "-o", tmp_path / "enhanced.ply", "--quiet", "--steps", "bilateral,flow", "--flow-iterations", "3")
     cli_vertices, cli_triangles = prominent.read_mesh(str(tmp_path / "enhanced.ply"))
     vertices, triangles = prominent.read_mesh(noisy_path)
-    python = prominent.enhance(vertices, triangles, flow_iterations=3)
+    python = prominent.enhance(vertices, triangles, steps="bilateral,flow", flow_iterations=3)
     np.testing.assert_array_equal(cli_triangles, triangles)
     assert float(np.max(np.abs(python - cli_vertices))) == 0.0
     assert float(np.max(np.abs(python - vertices))) > 0  # it did move the vertices
+    # and at the defaults (the normal filter, no flow)
+    run_cli("enhance", noisy_path, "-o", tmp_path / "defaults.ply", "--quiet")
+    cli_defaults, _ = prominent.read_mesh(str(tmp_path / "defaults.ply"))
+    defaults = prominent.enhance(vertices, triangles)
+    assert float(np.max(np.abs(defaults - cli_defaults))) == 0.0
+    assert float(np.max(np.abs(defaults - python))) > 0  # the flow changed something
 
 
 def test_color_equals_cli_bit_for_bit(relief_file, tmp_path):
