@@ -89,15 +89,18 @@ Mesh height_field(const std::function<double(double, double)>& height, int n, un
       [&](double u, double v) { return Vector3d(u, v, height(u, v)); }, -1, 1, -1, 1, n, 0.2, seed));
 }
 
-/// a vertex map returning the same vector for every vertex.
-struct Constant_vector_map {
+/// a vertex map returning the same value (a vector, a number) for every vertex.
+template <class Value>
+struct Constant_map {
   using key_type = Vertex;
-  using value_type = Vector_3;
-  using reference = Vector_3;
+  using value_type = Value;
+  using reference = Value;
   using category = boost::readable_property_map_tag;
-  Vector_3 value;
-  friend Vector_3 get(const Constant_vector_map& map, Vertex) { return map.value; }
+  Value value;
+  friend Value get(const Constant_map& map, Vertex) { return map.value; }
 };
+using Constant_vector_map = Constant_map<Vector_3>;
+using Constant_scalar_map = Constant_map<double>;
 
 TEST(EnhanceRelief, KeepsAPlanePlanar) {
   // a tilted plane, irregularly triangulated: every step must leave it a plane (the signed heights of
@@ -182,16 +185,6 @@ TEST(EnhanceRelief, TangentialRelaxationEvensOutTheSamplingInTheSurface) {
   relax(cap, 3);
   for (Vertex v : cap.vertices()) EXPECT_NEAR(to_eigen(cap.point(v)).norm(), radius, 0.02 * l);
 }
-
-/// a vertex map returning the same number for every vertex.
-struct Constant_scalar_map {
-  using key_type = Vertex;
-  using value_type = double;
-  using reference = double;
-  using category = boost::readable_property_map_tag;
-  double value;
-  friend double get(const Constant_scalar_map& map, Vertex) { return map.value; }
-};
 
 TEST(EnhanceRelief, TangentialRelaxationMovesFeatureVerticesAlongTheFeatureOnly) {
   // a roof crease along y: with the prominent direction across it (x) and the feature weight 1, the
