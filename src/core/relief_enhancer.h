@@ -281,7 +281,7 @@ class Relief_enhancer {
         if (directions && betas && !is_folded && !(*directions)[i].isZero()) {
           // on a feature, only along it: the part across (along s) goes with the feature weight; a
           // vertex with a folded face around it moves freely, to unfold it
-          const Eigen::Vector3d& s = (*directions)[i];
+          const Eigen::Vector3d s = (*directions)[i].normalized();
           tangent -= std::clamp((*betas)[i], 0., 1.) * tangent.dot(s) * s;
         }
         if (tangent.allFinite()) proposed[i] += step * tangent;
