@@ -74,17 +74,20 @@ Enhancement_inputs enhancement_inputs(const Mesh_copy<TriangleMesh>& copy, const
 }  // namespace internal
 
 /// enhances the relief of `tmesh` (paper §4, doc/method.md §8): computes the prominent field once on a copy
-/// pre-smoothed by the filter without its field term, smooths the mesh with the prominent bilateral filter
-/// (Eq. 7-8) and its inflating passes (step 1), then steepens it with the inverse-curvature flow in the
-/// prominent direction and its stopping rule (step 2; restricted to the vertices where a given `beta_map`
-/// is 1). The parameters choose the steps: `bilateral_iterations(0)` skips the filter, `flow_iterations(0)`
-/// the flow, `filter_kind(Bilateral_filter_kind::fleishman)` is the filter of Fleishman et al. (2003), the
-/// same without the field term, `filter_kind(Bilateral_filter_kind::normals)` filters the face normals and
-/// fits the vertices to them instead, `inflation_factor(0)` is the paper's filter. Positions are written
-/// through the vertex point map; vertex order and connectivity never change. Moves that would flip a face or
-/// create a self-intersection (CGAL's exact predicates) are held back and counted. \tparam TriangleMesh a
-/// model of `FaceListGraph`; triangles only \param np accepts `vertex_point_map` (read and written),
-/// `geom_traits`, `filter_kind`, `filter_scale`, `filter_neighborhood`,
+/// pre-smoothed by the prominent filter without its field term, relaxes the sampling along the surface,
+/// then (step 1) by default filters the face normals with a bilateral filter steered by the field and fits
+/// the vertices to them, until the surface lies one estimated noise deviation from the input. When asked
+/// (`flow_iterations(default_flow_iterations)`), step 2 steepens the result with the inverse-curvature flow
+/// in the prominent direction and its stopping rule (restricted to the vertices where a given `beta_map` is
+/// 1). The parameters choose the steps: `bilateral_iterations(0)` skips step 1,
+/// `filter_kind(Bilateral_filter_kind::prominent)` is the paper's prominent bilateral filter (Eq. 7-8) with
+/// its inflating passes (`inflation_factor(0)`: the paper's filter as published),
+/// `filter_kind(Bilateral_filter_kind::fleishman)` the filter of Fleishman et al. (2003), the same without
+/// the field term. Positions are written through the vertex point map; vertex order and connectivity never
+/// change. Moves that would flip a face or create a self-intersection (CGAL's exact predicates) are held back
+/// and counted. \tparam TriangleMesh a model of `FaceListGraph`; triangles only \param np accepts
+/// `vertex_point_map` (read and written), `geom_traits`, `filter_kind`, `filter_scale`,
+/// `filter_neighborhood`,
 ///        `inflation_factor`, `bilateral_iterations`, `flow_iterations`, `pre_smoothing_iterations`,
 ///        `flow_step`, `flow_step_cap`, `height_range_radius`, `vertex_is_constrained_map`,
 ///        `prominent_direction_map`, `base_normal_map` and `beta_map` (inputs; else computed by the field

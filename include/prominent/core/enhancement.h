@@ -3,10 +3,12 @@
 #define PROMINENT_CORE_ENHANCEMENT_H
 
 // Relief enhancement (Kolomenkin et al., IJCV 2011, §4; doc/method.md §8) over an `Array_mesh`: the prominent
-// field computed once on a pre-smoothed copy, the prominent bilateral filter with its inflating passes
-// (step 1), then the inverse-curvature flow with its stopping rule (step 2). One algorithm, one entry
-// point: the settings choose the steps (`bilateral_iterations = 0` skips the filter, `flow_iterations = 0`
-// the flow, `filter_kind = fleishman` is the baseline filter, `inflation_factor = 0` the paper's filter).
+// field computed once on a pre-smoothed copy, a tangential relaxation, step 1 (by default the guided normal
+// filter steered by the field; the paper's prominent bilateral filter with its inflating passes, or
+// Fleishman's), then, when asked, the inverse-curvature flow with its stopping rule (step 2). One algorithm,
+// one entry point: the settings choose the steps (`bilateral_iterations = 0` skips step 1,
+// `flow_iterations = 0`, the default, the flow, `filter_kind` the filter, `inflation_factor = 0` the paper's
+// prominent filter as published).
 
 #include <prominent/core/array_mesh.h>
 #include <prominent/core/field_types.h>
@@ -53,8 +55,10 @@ constexpr int default_flow_iterations = 5;
 /// the iteration cap of the normal filter's automatic mode.
 constexpr int automatic_normal_iteration_limit = 64;
 
-/// The parameters of the enhancement: the one place of their defaults and meaning. The defaults were
-/// chosen with the synthetic sweep of benchmark/RESULTS-enhance.md (noise 0.3 l, plain and eroded reliefs).
+/// The parameters of the enhancement: the one place of their defaults and meaning. The prominent filter's
+/// and the flow's were chosen with the synthetic sweep of benchmark/RESULTS-enhance.md (noise 0.3 l, plain
+/// and eroded reliefs); the choice of step 1 and of no flow with the four real denoising pairs and the
+/// validation set ("The default first stage").
 struct Enhance_settings {
   /// the filter of step 1; `fleishman` needs no field. The guided normal filter steered by the field
   /// (`normals`) is the default: at its defaults it is below both peer denoisers' defaults on the four real
