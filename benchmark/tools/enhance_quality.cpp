@@ -416,6 +416,8 @@ struct Ours_overrides {
   int bilateral_iterations = prominent::Enhance_settings{}.bilateral_iterations;
   int flow_iterations = prominent::Enhance_settings{}.flow_iterations;
   int tangential_iterations = prominent::Enhance_settings{}.tangential_iterations;
+  double normal_range_sigma = prominent::Enhance_settings{}.normal_range_sigma;
+  double normal_along_factor = prominent::Enhance_settings{}.normal_along_factor;
 };
 Ours_overrides ours_overrides;
 
@@ -427,7 +429,9 @@ Score run_defaults(const Case& c, int threads) {
       prominent::enhance_relief(mesh, np::number_of_threads(threads)
                                           .bilateral_iterations(ours_overrides.bilateral_iterations)
                                           .flow_iterations(ours_overrides.flow_iterations)
-                                          .tangential_iterations(ours_overrides.tangential_iterations));
+                                          .tangential_iterations(ours_overrides.tangential_iterations)
+                                          .normal_range_sigma(ours_overrides.normal_range_sigma)
+                                          .normal_along_factor(ours_overrides.normal_along_factor));
   Score s = score(c, mesh, std::to_string(result.bilateral.iterations) + " it.");
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
@@ -795,6 +799,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ours-tangential-iterations", ours_overrides.tangential_iterations,
                  "\"ours, defaults\" with this many tangential relaxation iterations first")
+      ->capture_default_str();
+  app.add_option("--ours-normal-range", ours_overrides.normal_range_sigma,
+                 "\"ours, defaults\" with this range sigma of the normal filter")
+      ->capture_default_str();
+  app.add_option("--ours-normal-along", ours_overrides.normal_along_factor,
+                 "\"ours, defaults\" with the normal filter this many times wider along the features")
       ->capture_default_str();
   std::string baseline_cache;
   app.add_option("--baseline-cache", baseline_cache,
