@@ -101,6 +101,7 @@ std::map<std::string, Code_default> code_defaults() {
       {"Enhance_settings::normal_scale", of(enhance.normal_scale)},
       {"Enhance_settings::normal_range_sigma", of(enhance.normal_range_sigma)},
       {"Enhance_settings::normal_along_factor", of(enhance.normal_along_factor)},
+      {"Enhance_settings::normal_unguided_spread_factor", of(enhance.normal_unguided_spread_factor)},
       {"Enhance_settings::normal_discrepancy", of(enhance.normal_discrepancy)},
       {"Along_field_settings::sigma_along", of(along.sigma_along)},
       {"Along_field_settings::sigma_across", of(along.sigma_across)},

@@ -288,6 +288,39 @@ TEST(NormalFilter, OutliersDoNotEndTheFilterEarly) {
   EXPECT_GE(with_outliers, 0.7 * clean) << clean << " iterations without the outliers";
 }
 
+TEST(NormalFilter, ANarrowRidgeIsGuidedByItsOwnNormals) {
+  // a ridge 1.5 edges wide on a plane, noise 0.15 l: no vertex-ring patch lies on one side of it, so the
+  // guidance (a patch's mean) would blur it; the faces whose best patch strays far more than the median
+  // one compare their own normals, and the ridge comes out closer to the truth
+  const double h = 2.0 / 60;
+  const auto ridge = [&](double x, double) { return 1.5 * std::max(0.0, 1.5 * h - std::abs(x)); };
+  const Mesh clean = height_field(ridge, 60);
+  const std::vector<Vector3d> truth = positions(clean);
+  std::mt19937 random(4);
+  std::normal_distribution<double> noise(0, 0.15 * h);
+  Mesh input = clean;
+  for (Vertex v : input.vertices()) {
+    const Point p = input.point(v);
+    input.point(v) = Point(p.x(), p.y(), p.z() + noise(random));
+  }
+  const auto ridge_error = [&](double factor) {
+    Mesh mesh = input;
+    prominent::enhance_relief(mesh, np::normal_unguided_spread_factor(factor).number_of_threads(2));
+    double error = 0;
+    std::size_t count = 0;
+    for (auto f : mesh.faces()) {
+      const Vector3d m = face_normal(clean, f, [&](Vertex v) { return truth[std::size_t(v)]; });
+      if (std::abs(m.z()) > 0.999) continue;  // the plane
+      const Vector3d n = face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); });
+      error += std::acos(std::clamp(n.dot(m), -1., 1.)) * degrees_per_radian, ++count;
+    }
+    return error / double(count);
+  };
+  const double guided = ridge_error(0),
+               defaults = ridge_error(prominent::Enhance_settings{}.normal_unguided_spread_factor);
+  EXPECT_LT(defaults, 0.95 * guided) << guided << " degrees with every face guided";  // 9.04 against 9.95
+}
+
 TEST(NormalFilter, DenoisesACreaseAndKeepsItSharp) {
   // a roof: two planes meeting at a right angle along x = 0, with Gaussian noise of 0.25 l along z
   const auto roof = [](double x, double) { return -std::abs(x); };

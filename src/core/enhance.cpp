@@ -104,6 +104,7 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     parameters.along_factor = settings.normal_along_factor;
     parameters.directions = is_steered ? &directions : nullptr;
     parameters.feature_weights = is_steered && !betas.empty() ? &betas : nullptr;
+    parameters.unguided_spread_factor = settings.normal_unguided_spread_factor;
     parameters.threads = settings.threads;
     internal::Normal_filter filter(mesh, parameters);
     // one iteration: the normals of the current surface filtered once, then the surface fitted to them

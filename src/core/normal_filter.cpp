@@ -115,12 +115,26 @@ void Normal_filter::iterate(int iterations) {
         patch_spreads_[f] = mean.squaredNorm() > 0 ? spread : std::numeric_limits<double>::infinity();
       });
       // the guidance of a face: the mean of the most consistent patch among those containing it
+      best_spreads_.resize(m);
       parallel_for_each_index(m, parameters_.threads, {}, [&](std::size_t f) {
         Index best = Index(f);
         for (Index k = offsets_[f]; k < offsets_[f + 1]; ++k)
           if (patch_spreads_[ring_[k]] < patch_spreads_[best]) best = ring_[k];
         guidance_[f] = patch_means_[best].squaredNorm() > 0 ? patch_means_[best] : normals_[f];
+        best_spreads_[f] = patch_spreads_[best];
       });
+      // a face whose most consistent patch still strays far more than the scan's typical one (the median)
+      // has no consistent side, as on a ridge narrower than a patch: its own normal guides it
+      if (parameters_.unguided_spread_factor > 0 && m > 0) {
+        std::vector<double>& sorted = sorted_spreads_;
+        sorted = best_spreads_;
+        const auto middle = sorted.begin() + std::ptrdiff_t(m / 2);
+        std::nth_element(sorted.begin(), middle, sorted.end());
+        const double bound = parameters_.unguided_spread_factor * *middle;
+        parallel_for_each_index(m, parameters_.threads, {}, [&](std::size_t f) {
+          if (best_spreads_[f] > bound) guidance_[f] = normals_[f];
+        });
+      }
     }
     const std::vector<Eigen::Vector3d>& compared = parameters_.is_guided ? guidance_ : normals_;
     parallel_for_each_index(m, parameters_.threads, {}, [&](std::size_t f) {

@@ -30,6 +30,10 @@ struct Normal_filter_parameters {
   double spatial_sigma = 0;   ///< sigma of the spatial Gaussian of the centroid distance, mesh units
   double range_sigma = 0.35;  ///< sigma of the range Gaussian of |n_i - n_j| (unit normals)
   bool is_guided = true;      ///< compare guidance normals (most consistent patch) in the range weight
+  /// with `is_guided`: a face whose most consistent patch strays more than this many times the median
+  /// over the faces (the squared deviation of its normals from their mean, the largest one) compares its
+  /// own normal instead; 0: never.
+  double unguided_spread_factor = 0;
   /// a line field per vertex (may be null): the spatial Gaussian's sigma is `spatial_sigma` across it and
   /// `along_factor` times that along the feature curves, where `feature_weights` (per vertex, in [0, 1];
   /// null: 1 everywhere) says there is a feature.
@@ -58,7 +62,7 @@ class Normal_filter {
   const Array_mesh& mesh_;
   Normal_filter_parameters parameters_;
   std::vector<Eigen::Vector3d> centroids_, normals_, across_, guidance_, patch_means_, next_;
-  std::vector<double> areas_, along_sigma_, patch_spreads_;
+  std::vector<double> areas_, along_sigma_, patch_spreads_, best_spreads_, sorted_spreads_;
   std::vector<Index> offsets_, ring_;
   int iterations_ = 0;
 };

@@ -118,6 +118,13 @@ struct Enhance_settings {
   /// normal error on the four real denoising pairs by 0.1-0.2 degrees on the busts and raises it by at most
   /// 0.2 on the CAD models against 1 (benchmark/RESULTS-enhance.md, "Guided normal filtering").
   double normal_along_factor = 3;
+  /// with `filter_kind = normals`: a face whose most consistent vertex-ring patch strays more than this
+  /// many times the median over the faces (as on a ridge narrower than a patch, which no patch has on one
+  /// side) compares its own normal in the range weight instead of the patch's mean; 0: every face is
+  /// guided. 6 was chosen on the validation set's tuning seed 1 and the four real pairs: every pair
+  /// improves (Block 3.57 to 3.37 degrees, Fandisk 2.80 to 2.47), and so do the ridge families
+  /// (benchmark/RESULTS-enhance.md, "Faces without a consistent patch").
+  double normal_unguided_spread_factor = 6;
   /// iterations of the filter without its field term (and with the inflating pass) on the copy the field
   /// is computed on (doc/method.md §8).
   int pre_smoothing_iterations = 1;
