@@ -46,6 +46,13 @@ Eigen::Vector3d face_direction(const Array_mesh& mesh, Index f,
   return unit_or_zero(sum - sum.dot(normal) * normal);
 }
 
+/// returns the median (the upper one of an even count) of `values`, which must not be empty.
+double median_of(std::vector<double> values) {
+  const auto middle = values.begin() + std::ptrdiff_t(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
 }  // namespace
 
 void vertex_ring_faces(const Array_mesh& mesh, std::vector<Index>& offsets, std::vector<Index>& faces) {
@@ -126,11 +133,7 @@ void Normal_filter::iterate(int iterations) {
       // a face whose most consistent patch still strays far more than the scan's typical one (the median)
       // has no consistent side, as on a ridge narrower than a patch: its own normal guides it
       if (parameters_.unguided_spread_factor > 0 && m > 0) {
-        std::vector<double>& sorted = sorted_spreads_;
-        sorted = best_spreads_;
-        const auto middle = sorted.begin() + std::ptrdiff_t(m / 2);
-        std::nth_element(sorted.begin(), middle, sorted.end());
-        const double bound = parameters_.unguided_spread_factor * *middle;
+        const double bound = parameters_.unguided_spread_factor * median_of(best_spreads_);
         parallel_for_each_index(m, parameters_.threads, {}, [&](std::size_t f) {
           if (best_spreads_[f] > bound) guidance_[f] = normals_[f];
         });
@@ -211,10 +214,7 @@ double normal_discrepancy(const Array_mesh& mesh, const std::vector<Eigen::Vecto
   if (offsets.empty()) return 0;
   // winsorised at 3 robust deviations (1.4826 times the median): an outlier of the input, which the filter
   // moves far, counts as a vertex moved 3 deviations, not as one moved its whole distance
-  std::vector<double> sorted = offsets;
-  const auto middle = sorted.begin() + std::ptrdiff_t(sorted.size() / 2);
-  std::nth_element(sorted.begin(), middle, sorted.end());
-  const double bound = 3 * 1.482602218505602 * *middle;
+  const double bound = 3 * 1.482602218505602 * median_of(offsets);
   double total = 0;
   for (double d : offsets) total += std::min(d, bound) * std::min(d, bound);
   return std::sqrt(total / double(offsets.size()));

@@ -62,7 +62,7 @@ class Normal_filter {
   const Array_mesh& mesh_;
   Normal_filter_parameters parameters_;
   std::vector<Eigen::Vector3d> centroids_, normals_, across_, guidance_, patch_means_, next_;
-  std::vector<double> areas_, along_sigma_, patch_spreads_, best_spreads_, sorted_spreads_;
+  std::vector<double> areas_, along_sigma_, patch_spreads_, best_spreads_;
   std::vector<Index> offsets_, ring_;
   int iterations_ = 0;
 };

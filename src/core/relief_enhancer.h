@@ -275,10 +275,12 @@ class Relief_enhancer {
         for (Index k = first; k < last; ++k) centroid += flat_.points[flat_.neighbors[k]];
         const Eigen::Vector3d d = centroid / double(last - first) - flat_.points[i];
         Eigen::Vector3d tangent = d - d.dot(normals[i]) * normals[i];
-        bool is_folded = false;  // a face around the vertex faces against its mollified normal
-        for (Index k = flat_.face_offsets[i]; k < flat_.face_offsets[i + 1]; ++k)
-          is_folded = is_folded || face_area_normal(flat_, flat_.vertex_faces[k]).dot(normals[i]) < 0;
-        if (directions && betas && !is_folded && !(*directions)[i].isZero()) {
+        const auto has_folded_face = [&] {  // a face around the vertex faces against its mollified normal
+          for (Index k = flat_.face_offsets[i]; k < flat_.face_offsets[i + 1]; ++k)
+            if (face_area_normal(flat_, flat_.vertex_faces[k]).dot(normals[i]) < 0) return true;
+          return false;
+        };
+        if (directions && betas && !(*directions)[i].isZero() && !has_folded_face()) {
           // on a feature, only along it: the part across (along s) goes with the feature weight; a
           // vertex with a folded face around it moves freely, to unfold it
           const Eigen::Vector3d s = (*directions)[i].normalized();
