@@ -4,6 +4,7 @@
 #include <prominent/core/scan_estimates.h>
 
 #include "support/test_meshes.h"
+#include "synthetic/synthetic_relief.h"
 
 #include <gtest/gtest.h>
 
@@ -102,6 +103,7 @@ TEST(ScanEstimates, NoiseAdaptedScalesGrowFromTheDefaultsToTheLoudScales) {
 TEST(ScanEstimates, TheFieldChainFitsItsJetsToTheNoise) {
   const prominent::Array_mesh noisy = array_mesh_of(noisy_height_field(0.3, 5));
   prominent::Field_settings settings;
+  settings.scale_agreement_threshold = 0;  // the noise's rule alone (the scale test: below)
   const prominent::Field_values adaptive = prominent::core::compute_prominent_field(noisy, settings);
   EXPECT_NEAR(adaptive.result.estimated_noise, 0.3 / adaptive.result.median_edge_length, 0.1);
   EXPECT_EQ(adaptive.result.adaptive_jet_radius, prominent::Noise_adapted_scales::loud_jet_radius);
@@ -124,6 +126,54 @@ TEST(ScanEstimates, TheFieldChainFitsItsJetsToTheNoise) {
       prominent::core::compute_prominent_field(array_mesh_of(noisy_height_field(0.0, 5)), {});
   EXPECT_EQ(clean.result.adaptive_jet_radius, 0);
   EXPECT_EQ(clean.result.differential_quantities.neighborhood_rings, 2);
+}
+
+/// returns the noisy input of the validation family `name` at `noise` l as an array mesh.
+prominent::Array_mesh validation_mesh(const std::string& name, double noise, std::uint64_t seed) {
+  const prominent::synthetic::Relief relief = prominent::synthetic::generate_relief(
+      prominent::synthetic::validation_family(name, 20000, noise, seed));
+  std::vector<std::array<prominent::Index, 3>> triangles;
+  for (const auto& t : relief.triangles)
+    triangles.push_back({prominent::Index(t[0]), prominent::Index(t[1]), prominent::Index(t[2])});
+  return prominent::make_array_mesh(relief.input_positions, triangles);
+}
+
+TEST(ScanEstimates, TheScaleTestKeepsTheRadiusOnStepsAndNotOnValleysNarrowerThanIt) {
+  // 1.5 l wide tanh steps look alike at 3 l and at 2 rings; valleys 4 l wide do not (doc/method.md §13)
+  const double threshold = prominent::Field_settings{}.scale_agreement_threshold;
+  const prominent::Field_values steps =
+      prominent::core::compute_prominent_field(validation_mesh("plane_raised_tanh", 0.15, 7), {});
+  EXPECT_GT(steps.result.adaptive_jet_radius, 0);
+  EXPECT_GE(steps.result.scale_agreement, threshold);
+  EXPECT_FALSE(steps.result.is_fine_relief);
+  EXPECT_GT(steps.result.differential_quantities.neighborhood_radius, 0);
+
+  const prominent::Array_mesh valleys = validation_mesh("plane_incised_valleys", 0.15, 7);
+  const prominent::Field_values fine = prominent::core::compute_prominent_field(valleys, {});
+  EXPECT_GT(fine.result.adaptive_jet_radius, 0);
+  EXPECT_GE(fine.result.scale_agreement, 0);
+  EXPECT_LT(fine.result.scale_agreement, threshold);
+  ASSERT_TRUE(fine.result.is_fine_relief);
+  // the jets and kappa(s) are the 2-ring ones, along the field of the radius
+  EXPECT_EQ(fine.result.differential_quantities.neighborhood_radius, 0);
+  EXPECT_EQ(fine.result.differential_quantities.neighborhood_rings, 2);
+  prominent::Field_settings untested;
+  untested.scale_agreement_threshold = 0;
+  const prominent::Field_values coarse = prominent::core::compute_prominent_field(valleys, untested);
+  EXPECT_EQ(coarse.result.scale_agreement, -1);
+  EXPECT_FALSE(coarse.result.is_fine_relief);
+  std::size_t same_directions = 0;
+  for (std::size_t i = 0; i < valleys.size(); ++i) {
+    same_directions += fine.prominent_directions[i] == coarse.prominent_directions[i];
+    EXPECT_NEAR(fine.prominent_curvatures[i],
+                prominent::normal_curvature(fine.differential_quantities[i], fine.prominent_directions[i]),
+                1e-9);
+  }
+  EXPECT_EQ(same_directions, valleys.size());
+  // a clean scan is not tested: the 2 rings are its scale anyway
+  EXPECT_EQ(prominent::core::compute_prominent_field(validation_mesh("plane_incised_valleys", 0, 7), {})
+                .result.scale_agreement,
+            -1);
 }
 
 }  // namespace

@@ -191,6 +191,15 @@ std::vector<double> prominent_scalar(const Case& c, const prominent::Field_value
   return smoothed;
 }
 
+/// returns the scale test's agreement of `result` ("-": not run), "(2 rings)" after it when it failed.
+std::string agreement_text(const prominent::Prominent_field_result& result) {
+  if (result.scale_agreement < 0) return "-";
+  char text[48];
+  std::snprintf(text, sizeof text, "%.3f%s", result.scale_agreement,
+                result.is_fine_relief ? " (2 rings)" : "");
+  return text;
+}
+
 /// The best score of a scalar over a set of scales, and the scale.
 struct Best {
   double score = -2;
@@ -448,7 +457,7 @@ int main(int argc, char** argv) {
     std::printf(
         "| family | seed | noise | estimated noise (l) | relief vertices | prominent, defaults | prominent "
         "[best rings] | mean [best rings] | maximal k1 [best rings] | margin: defaults minus the best "
-        "baseline | field time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "baseline | scale agreement | field time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   bool is_shown = true;
   double worst_margin = 1, worst_score_at_03 = 1;
@@ -546,12 +555,13 @@ int main(int argc, char** argv) {
           if (noise == must_show_score_noise) worst_score_at_03 = std::min(worst_score_at_03, defaults);
           is_shown = is_shown && passes;
           std::printf(
-              "| %s | %llu | %.2f | %.3f | %zu | **%.3f** | %.3f [%d] | %.3f [%d] | %.3f [%d] | %+.3f%s | "
+              "| %s | %llu | %.2f | %.3f | %zu | **%.3f** | %.3f [%d] | %.3f [%d] | %.3f [%d] | %+.3f%s | %s "
+              "| "
               "%.2f |\n",
               family.c_str(), static_cast<unsigned long long>(seed), noise, scan.noise,
               c.relief_vertices.size(), defaults, prominent_best.score, prominent_best.rings, mean_best.score,
               mean_best.rings, maximal_best.score, maximal_best.rings, margin, passes ? "" : " **no**",
-              seconds);
+              agreement_text(values.result).c_str(), seconds);
           std::fflush(stdout);
         });
   } catch (const std::exception& e) {

@@ -96,12 +96,26 @@ void print_field_parameters(const Messages& messages, const Field_settings& sett
     line << "radius " << describe_length(edge_lengths(jets.neighborhood_radius / l), l);
   else
     line << jets.neighborhood_rings << " rings";
-  if (result.estimated_noise >= 0) {
+  if (result.is_fine_relief) {
+    line.precision(3);
+    line << " (the scale test's choice); the field's jets: radius "
+         << describe_length(edge_lengths(result.adaptive_jet_radius), l) << ", chosen by the scan's noise "
+         << result.estimated_noise << " l";
+  } else if (result.estimated_noise >= 0) {
     line.precision(3);
     line << (result.adaptive_jet_radius > 0 ? ", chosen by the scan's noise " : "; the scan's noise ")
          << result.estimated_noise << " l";
   }
   messages.print(line.str());
+  if (result.scale_agreement >= 0) {
+    line.str("");
+    line.precision(3);
+    line << "scale test: the relief at that radius and at 2 rings agree at " << result.scale_agreement
+         << " (threshold " << settings.scale_agreement_threshold << "): "
+         << (result.is_fine_relief ? "finer than the radius, curvatures from 2-ring jets along its field"
+                                   : "the radius stands");
+    messages.print(line.str());
+  }
   messages.print("base scale sigma_b = " + describe_length(settings.base_scale, l));
   messages.print("fit radius R = " + describe_length(settings.fit_radius, l));
   line.str("");

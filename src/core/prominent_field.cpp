@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include <prominent/core/prominent_field.h>
 
+#include <prominent/core/along_field.h>
 #include <prominent/core/base_normals.h>
 #include <prominent/core/differential_quantities.h>
 #include <prominent/core/relief_directions.h>
@@ -9,7 +10,9 @@
 
 #include "core/feature_direction_rule.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace prominent::core {
 
@@ -50,6 +53,50 @@ Settings with_execution(Settings settings, int threads, std::function<void(doubl
   settings.threads = threads;
   settings.progress = std::move(progress);
   return settings;
+}
+
+/// returns 1.4826 times the median absolute deviation of `x` from its median (the standard deviation of
+/// its majority, when that majority is Gaussian). \pre `x` is not empty
+double robust_deviation(std::vector<double> x) {
+  const auto middle = x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2);
+  std::nth_element(x.begin(), middle, x.end());
+  const double median = *middle;
+  for (double& y : x) y = std::abs(y - median);
+  std::nth_element(x.begin(), middle, x.end());
+  return 1.4826 * *middle;
+}
+
+/// returns the Pearson correlation of `a` and `b` with the squared robust deviation of each (its noise,
+/// when most vertices carry noise only) taken out of its variance; -1 when either has no variance left.
+double disattenuated_correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  const std::size_t n = a.size();
+  if (n < 2) return -1;
+  double mean_a = 0, mean_b = 0;
+  for (std::size_t i = 0; i < n; ++i) mean_a += a[i], mean_b += b[i];
+  mean_a /= double(n), mean_b /= double(n);
+  double aa = 0, bb = 0, ab = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    aa += (a[i] - mean_a) * (a[i] - mean_a);
+    bb += (b[i] - mean_b) * (b[i] - mean_b);
+    ab += (a[i] - mean_a) * (b[i] - mean_b);
+  }
+  aa /= double(n), bb /= double(n), ab /= double(n);
+  const double noise_a = robust_deviation(a), noise_b = robust_deviation(b);
+  const double signal_a = aa - noise_a * noise_a, signal_b = bb - noise_b * noise_b;
+  if (!(signal_a > 0) || !(signal_b > 0)) return -1;
+  return ab / std::sqrt(signal_a * signal_b);
+}
+
+/// returns `curvatures` averaged along the field of `values` with sigma `along` l (across: the coloring's
+/// default), as the coloring averages the prominent curvatures.
+std::vector<double> averaged_along(const Array_mesh& mesh, const Field_values& values,
+                                   const std::vector<double>& curvatures, double along, int threads) {
+  std::vector<Eigen::Vector3d> normals(mesh.size());
+  for (std::size_t i = 0; i < normals.size(); ++i) normals[i] = values.differential_quantities[i].normal;
+  Along_field_settings smoothing;
+  smoothing.sigma_along = edge_lengths(along);
+  smoothing.threads = threads;
+  return smooth_along_field(mesh, curvatures, values.prominent_directions, normals, smoothing);
 }
 
 }  // namespace
@@ -146,6 +193,31 @@ Field_values compute_prominent_field(const Array_mesh& mesh, const Field_setting
     values.prominent_curvatures[i] =
         normal_curvature(values.differential_quantities[i], values.prominent_directions[i]);
   clock.lap("features and field solve");
+
+  // the scale test (doc/method.md §13): does the relief along the field look at the noise's radius as it
+  // does at 2 rings?
+  if (settings.is_scale_adaptive && result.adaptive_jet_radius > 0 && result.adaptive_smoothing > 0 &&
+      settings.scale_agreement_threshold > 0 && result.is_solved) {
+    Differential_quantities_settings fine = settings.jets;
+    fine.radius = Length{};
+    std::vector<Jet_quantities> at_rings;
+    const Differential_quantities_result fine_result =
+        estimate_differential_quantities(mesh, with_execution(fine, settings.threads, {}), at_rings);
+    std::vector<double> fine_curvatures(n);
+    for (std::size_t i = 0; i < n; ++i)
+      fine_curvatures[i] = normal_curvature(at_rings[i], values.prominent_directions[i]);
+    const double along = result.adaptive_smoothing;
+    result.scale_agreement = disattenuated_correlation(
+        averaged_along(mesh, values, fine_curvatures, along, settings.threads),
+        averaged_along(mesh, values, values.prominent_curvatures, along, settings.threads));
+    if (result.scale_agreement >= 0 && result.scale_agreement < settings.scale_agreement_threshold) {
+      result.is_fine_relief = true;
+      values.differential_quantities = std::move(at_rings);
+      result.differential_quantities = fine_result;
+      values.prominent_curvatures = std::move(fine_curvatures);
+    }
+    clock.lap("scale test");
+  }
   return values;
 }
 

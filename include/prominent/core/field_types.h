@@ -225,6 +225,16 @@ struct Field_settings {
   /// ignored when `jets.radius` is set. The named parameters
   /// `neighborhood_rings` and `neighborhood_radius`, and the CLI's --rings and --radius, turn it off.
   bool is_scale_adaptive = true;
+  /// with `is_scale_adaptive` and a jet radius chosen by the noise: the least agreement between the relief
+  /// seen along the field at that radius and at 2 rings (`Prominent_field_result::scale_agreement`) at
+  /// which the radius stands; below it the relief is finer than the radius (ridges and valleys narrower
+  /// than the jets), and the curvatures come from 2-ring jets, along the field of the radius (doc/method.md
+  /// §13). Two estimates of the same relief agree at about 1 or more (their shared noise lifts the
+  /// corrected correlation above 1). 1.1 is the middle of the plateau of thresholds (1.02-1.2) over which the
+  /// prominent coloring's mean score on the validation families' tuning seed gains 0.013-0.015; there the
+  /// ridges and valleys agree at 0.84-1.06, the steps at 1.00 and more (benchmark/RESULTS-coloring.md,
+  /// "Relief finer than the noise's scale"). 0: no test.
+  double scale_agreement_threshold = 1.1;
   /// sigma_b of the base normals, see `Base_normals_settings::base_scale`
   Length base_scale = Base_normals_settings{}.base_scale;
   /// R of the height image and step-edge fit, see `Relief_directions_settings::fit_radius`
@@ -285,6 +295,16 @@ struct Prominent_field_result {
   /// the along-field smoothing of the prominent coloring the noise asks for, in l (0: none); the chain
   /// does not apply it (`smooth_along_field` does), it reports it
   double adaptive_smoothing = 0;
+  /// with a jet radius chosen by the noise: the Pearson correlation over the vertices of kappa(s) along the
+  /// field from the jets of that radius and from 2-ring jets, each averaged along the field with the
+  /// `adaptive_smoothing`, the noise's share taken out of both variances (the squared robust deviation over
+  /// the vertices, most of which are flat: Spearman's correction for attenuation); -1 when not measured.
+  /// Noise shared by the two estimates lifts it above 1 where they see the same relief.
+  double scale_agreement = -1;
+  /// the scale test failed (`scale_agreement` below `Field_settings::scale_agreement_threshold`): the
+  /// jets (`Field_values::differential_quantities`) and the prominent curvatures are of 2 rings, the field
+  /// of `adaptive_jet_radius`
+  bool is_fine_relief = false;
   Differential_quantities_result differential_quantities;
   Base_normals_result base_normals;
   Relief_directions_result relief_directions;
