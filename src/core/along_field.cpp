@@ -7,39 +7,55 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace prominent::core {
 
-void average_along_directions(const Array_mesh& mesh, const std::vector<double>& values,
+void average_along_directions(const Array_mesh& mesh, const std::vector<const std::vector<double>*>& values,
                               const std::vector<Eigen::Vector3d>& across,
                               const std::vector<Eigen::Vector3d>& normals, double sigma_along,
-                              double sigma_across, double reach, int threads, std::vector<double>& out) {
+                              double sigma_across, double reach, int threads,
+                              const std::vector<std::vector<double>*>& out) {
   using internal::Neighborhood_gatherer;
   using internal::Thread_local;
-  const std::size_t n = mesh.size();
-  out.resize(n);
+  const std::size_t n = mesh.size(), m = values.size();
+  for (std::size_t k = 0; k < m; ++k) out[k]->resize(n);
   const double along_weight = 1 / (2 * sigma_along * sigma_along);
   const double across_weight = 1 / (2 * sigma_across * sigma_across);
   Thread_local<Neighborhood_gatherer> gatherers([n] { return Neighborhood_gatherer(n); });
   Thread_local<std::vector<Index>> neighborhoods([] { return std::vector<Index>(); });
+  Thread_local<std::vector<double>> sums([m] { return std::vector<double>(m); });
   internal::parallel_for_each_index(n, threads, {}, [&](std::size_t i) {
-    out[i] = values[i];
+    for (std::size_t k = 0; k < m; ++k) (*out[k])[i] = (*values[k])[i];
     const Eigen::Vector3d& s = across[i];
     if (s.isZero() || normals[i].isZero()) return;
     const Eigen::Vector3d along = normals[i].cross(s).normalized();
     std::vector<Index>& neighbors = neighborhoods.local();
     gatherers.local().gather_ball(mesh, Index(i), reach * sigma_along, neighbors);
-    double sum = 0, weights = 0;
+    std::vector<double>& sum = sums.local();
+    std::fill(sum.begin(), sum.end(), 0.);
+    double weights = 0;
     for (Index q : neighbors) {
       const Eigen::Vector3d d = mesh.points[q] - mesh.points[i];
       const double a = d.dot(along), c = d.dot(s);
       const double w = std::exp(-(a * a * along_weight + c * c * across_weight));
-      sum += w * values[q];
+      for (std::size_t k = 0; k < m; ++k) sum[k] += w * (*values[k])[q];
       weights += w;
     }
-    if (weights > 0 && std::isfinite(sum)) out[i] = sum / weights;
+    if (!(weights > 0)) return;
+    for (std::size_t k = 0; k < m; ++k)
+      if (std::isfinite(sum[k])) (*out[k])[i] = sum[k] / weights;
   });
+}
+
+void average_along_directions(const Array_mesh& mesh, const std::vector<double>& values,
+                              const std::vector<Eigen::Vector3d>& across,
+                              const std::vector<Eigen::Vector3d>& normals, double sigma_along,
+                              double sigma_across, double reach, int threads, std::vector<double>& out) {
+  average_along_directions(mesh, std::vector<const std::vector<double>*>{&values}, across, normals,
+                           sigma_along, sigma_across, reach, threads,
+                           std::vector<std::vector<double>*>{&out});
 }
 
 std::vector<double> smooth_along_field(const Array_mesh& mesh, const std::vector<double>& values,

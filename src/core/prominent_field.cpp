@@ -87,18 +87,6 @@ double disattenuated_correlation(const std::vector<double>& a, const std::vector
   return ab / std::sqrt(signal_a * signal_b);
 }
 
-/// returns `curvatures` averaged along the field of `values` with sigma `along` l (across: the coloring's
-/// default), as the coloring averages the prominent curvatures.
-std::vector<double> averaged_along(const Array_mesh& mesh, const Field_values& values,
-                                   const std::vector<double>& curvatures, double along, int threads) {
-  std::vector<Eigen::Vector3d> normals(mesh.size());
-  for (std::size_t i = 0; i < normals.size(); ++i) normals[i] = values.differential_quantities[i].normal;
-  Along_field_settings smoothing;
-  smoothing.sigma_along = edge_lengths(along);
-  smoothing.threads = threads;
-  return smooth_along_field(mesh, curvatures, values.prominent_directions, normals, smoothing);
-}
-
 }  // namespace
 
 Field_values compute_prominent_field(const Array_mesh& mesh, const Field_settings& settings) {
@@ -206,10 +194,17 @@ Field_values compute_prominent_field(const Array_mesh& mesh, const Field_setting
     std::vector<double> fine_curvatures(n);
     for (std::size_t i = 0; i < n; ++i)
       fine_curvatures[i] = normal_curvature(at_rings[i], values.prominent_directions[i]);
-    const double along = result.adaptive_smoothing;
-    result.scale_agreement = disattenuated_correlation(
-        averaged_along(mesh, values, fine_curvatures, along, settings.threads),
-        averaged_along(mesh, values, values.prominent_curvatures, along, settings.threads));
+    // both averaged along the field as the coloring averages kappa(s) (sigma across: its default)
+    std::vector<Eigen::Vector3d> field_normals(n);
+    for (std::size_t i = 0; i < n; ++i) field_normals[i] = values.differential_quantities[i].normal;
+    const double l = mesh.median_edge_length;
+    const Along_field_settings smoothing;
+    std::vector<double> fine_averaged, averaged;
+    average_along_directions(mesh, {&fine_curvatures, &values.prominent_curvatures},
+                             values.prominent_directions, field_normals, result.adaptive_smoothing * l,
+                             smoothing.sigma_across.resolve(l), smoothing.reach, settings.threads,
+                             {&fine_averaged, &averaged});
+    result.scale_agreement = disattenuated_correlation(fine_averaged, averaged);
     if (result.scale_agreement >= 0 && result.scale_agreement < settings.scale_agreement_threshold) {
       result.is_fine_relief = true;
       values.differential_quantities = std::move(at_rings);
