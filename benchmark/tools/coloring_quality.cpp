@@ -358,6 +358,7 @@ int main(int argc, char** argv) {
   std::string set = "validation", seeds_text = "101", noise_text = "0,0.15,0.3,0.5", only;
   int threads = 0;
   bool is_explore = false, is_relief_methods = false;
+  double scale_agreement = prominent::Field_settings{}.scale_agreement_threshold;
   std::string radii_text = explored_radii_default, smoothing_text = explored_smoothing_default;
   double across = 0.5;
   std::string select_text, select_radii_text = "0,2.5,3,3.5,4";
@@ -371,6 +372,9 @@ int main(int argc, char** argv) {
   app.add_option("--family", only, "only this family");
   app.add_option("--vertices", vertex_count, "target vertices per mesh")->capture_default_str();
   app.add_option("--threads", threads, "threads (0: TBB chooses)")->capture_default_str();
+  app.add_option("--scale-agreement", scale_agreement,
+                 "the defaults' scale test threshold (Field_settings::scale_agreement_threshold; 0: no test)")
+      ->capture_default_str();
   app.add_flag("--explore", is_explore,
                "instead of the table: CSV of the prominent coloring's score at every explored jet radius "
                "and along-field smoothing, with the scan's noise estimate (to choose the scale rule)");
@@ -475,6 +479,7 @@ int main(int argc, char** argv) {
           if (!select_confidences.empty()) {
             prominent::Field_settings settings;
             settings.threads = threads;
+            settings.scale_agreement_threshold = scale_agreement;
             const prominent::Field_values values = prominent::core::compute_prominent_field(array, settings);
             const double smoothing =
                 values.result.adaptive_smoothing > 0 ? values.result.adaptive_smoothing : 1.5;
@@ -532,6 +537,7 @@ int main(int argc, char** argv) {
           }
           prominent::Field_settings settings;
           settings.threads = threads;
+          settings.scale_agreement_threshold = scale_agreement;
           const auto start = std::chrono::steady_clock::now();
           const prominent::Field_values values = prominent::core::compute_prominent_field(array, settings);
           const double seconds =

@@ -22,6 +22,7 @@
   X(neighborhood_radius) /* see Differential_quantities_settings::radius */ \
   X(jet_degree) /* see Differential_quantities_settings::degree */ \
   X(adaptive_scale) /* see Field_settings::is_scale_adaptive; giving neighborhood_rings or neighborhood_radius turns it off */ \
+  X(scale_agreement_threshold) /* see Field_settings::scale_agreement_threshold (0: no scale test) */ \
   X(svd_traits) /* `prominent::Normal_equations_svd_traits()` or `CGAL::Eigen_svd()`, see Differential_quantities_settings::solver */ \
   /* execution (every algorithm) */ \
   X(number_of_threads) /* number of threads; 0 (default) lets TBB choose, 1 runs sequentially. Results do not depend on it. */ \

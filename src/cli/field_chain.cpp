@@ -210,6 +210,13 @@ void add_field_chain_options(CLI::App& command, Field_chain_options& options) {
       ->check(length_validator());
   command.add_flag("--fixed-scale", options.is_fixed_scale,
                    "jets of 2 rings whatever the noise (the scale the paper uses; off: the noise chooses)");
+  command
+      .add_option("--scale-agreement", options.settings.scale_agreement_threshold,
+                  "where the noise chose the jets' radius: the least agreement of the relief at that radius "
+                  "with the relief at 2 rings at which the radius stands (below: curvatures from 2 rings; "
+                  "0: no test)")
+      ->check(finite_number_in(0, unbounded))
+      ->capture_default_str();
   command.add_option("--degree", options.settings.jets.degree, "degree of the fitted jet")
       ->check(CLI::Range(2, 4))
       ->capture_default_str();

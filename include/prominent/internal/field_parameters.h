@@ -94,6 +94,7 @@ Field_settings field_settings_from(const NamedParameters& np) {
   settings.is_scale_adaptive = !has_parameter<NamedParameters, internal_np::neighborhood_rings_t>() &&
                                !has_parameter<NamedParameters, internal_np::neighborhood_radius_t>();
   override_from(np, internal_np::adaptive_scale, settings.is_scale_adaptive);
+  override_from(np, internal_np::scale_agreement_threshold, settings.scale_agreement_threshold);
   settings.base_scale = base_normals_settings_from(np).base_scale;
   settings.fit_radius = relief_directions_settings_from(np).fit_radius;
   override_from(np, internal_np::curvature_threshold, settings.curvature_threshold);
