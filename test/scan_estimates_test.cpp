@@ -1,5 +1,7 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of core/scan_estimates.h: the noise level a scan tells about itself.
+#include <prominent/core/along_field.h>
+#include <prominent/core/differential_quantities.h>
 #include <prominent/core/prominent_field.h>
 #include <prominent/core/scan_estimates.h>
 
@@ -129,9 +131,10 @@ TEST(ScanEstimates, TheFieldChainFitsItsJetsToTheNoise) {
 }
 
 /// returns the noisy input of the validation family `name` at `noise` l as an array mesh.
-prominent::Array_mesh validation_mesh(const std::string& name, double noise, std::uint64_t seed) {
+prominent::Array_mesh validation_mesh(const std::string& name, double noise, std::uint64_t seed,
+                                      std::size_t vertices = 20000) {
   const prominent::synthetic::Relief relief = prominent::synthetic::generate_relief(
-      prominent::synthetic::validation_family(name, 20000, noise, seed));
+      prominent::synthetic::validation_family(name, vertices, noise, seed));
   std::vector<std::array<prominent::Index, 3>> triangles;
   for (const auto& t : relief.triangles)
     triangles.push_back({prominent::Index(t[0]), prominent::Index(t[1]), prominent::Index(t[2])});
@@ -174,6 +177,62 @@ TEST(ScanEstimates, TheScaleTestKeepsTheRadiusOnStepsAndNotOnValleysNarrowerThan
   EXPECT_EQ(prominent::core::compute_prominent_field(validation_mesh("plane_incised_valleys", 0, 7), {})
                 .result.scale_agreement,
             -1);
+}
+
+TEST(ScanEstimates, TheScaleTestSamplesALargeMeshAndThenFitsEveryVertex) {
+  // above 50 000 vertices the test reads patches of the mesh; a failed test then fits all vertices
+  const prominent::Array_mesh valleys = validation_mesh("plane_incised_valleys", 0.15, 7, 60000);
+  ASSERT_GT(valleys.size(), 50000u);
+  const prominent::Field_values fine = prominent::core::compute_prominent_field(valleys, {});
+  ASSERT_TRUE(fine.result.is_fine_relief);
+  prominent::Differential_quantities_settings rings;
+  std::vector<prominent::Jet_quantities> all;
+  prominent::core::estimate_differential_quantities(valleys, rings, all);
+  for (std::size_t i = 0; i < valleys.size(); ++i) {
+    ASSERT_EQ(fine.differential_quantities[i].k1, all[i].k1) << i;
+    ASSERT_EQ(fine.differential_quantities[i].normal, all[i].normal) << i;
+  }
+  const prominent::Field_values steps =
+      prominent::core::compute_prominent_field(validation_mesh("plane_raised_tanh", 0.3, 7, 60000), {});
+  EXPECT_GE(steps.result.scale_agreement, prominent::Field_settings{}.scale_agreement_threshold);
+  EXPECT_FALSE(steps.result.is_fine_relief);
+}
+
+TEST(ScanEstimates, JetsAndAveragesAtAListOfVerticesAreThoseOfAllVerticesThere) {
+  const prominent::Array_mesh mesh = array_mesh_of(noisy_height_field(0.2, 3));
+  std::vector<prominent::Index> only;
+  for (std::size_t i = 0; i < mesh.size(); i += 7) only.push_back(prominent::Index(i));
+  prominent::Differential_quantities_settings settings;
+  std::vector<prominent::Jet_quantities> all, some;
+  prominent::core::estimate_differential_quantities(mesh, settings, all);
+  const auto result = prominent::core::estimate_differential_quantities_at(mesh, settings, only, some);
+  ASSERT_EQ(some.size(), mesh.size());
+  EXPECT_EQ(result.number_of_vertices, mesh.size());
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    if (i % 7 == 0) {
+      EXPECT_EQ(some[i].k1, all[i].k1);
+      EXPECT_EQ(some[i].t1, all[i].t1);
+    } else {
+      EXPECT_TRUE(some[i].normal.isZero());
+    }
+  }
+  // two scalars averaged at once, at the listed vertices, are each averaged as alone
+  std::vector<double> first(mesh.size()), second(mesh.size());
+  std::vector<Eigen::Vector3d> across(mesh.size()), normals(mesh.size());
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    first[i] = all[i].k1, second[i] = mesh.points[i].x();
+    across[i] = all[i].t1, normals[i] = all[i].normal;
+  }
+  std::vector<double> first_alone, second_alone, first_at, second_at;
+  prominent::core::average_along_directions(mesh, first, across, normals, 2.0, 0.5, 3, 0, first_alone);
+  prominent::core::average_along_directions(mesh, second, across, normals, 2.0, 0.5, 3, 0, second_alone);
+  prominent::core::average_along_directions(mesh, {&first, &second}, across, normals, 2.0, 0.5, 3, 0,
+                                            {&first_at, &second_at}, only);
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    EXPECT_EQ(first_at[i], i % 7 == 0 ? first_alone[i] : 0.0) << i;
+    EXPECT_EQ(second_at[i], i % 7 == 0 ? second_alone[i] : 0.0) << i;
+  }
+  EXPECT_NE(first_alone, first);  // the averaging did something
 }
 
 }  // namespace

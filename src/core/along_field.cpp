@@ -16,17 +16,18 @@ void average_along_directions(const Array_mesh& mesh, const std::vector<const st
                               const std::vector<Eigen::Vector3d>& across,
                               const std::vector<Eigen::Vector3d>& normals, double sigma_along,
                               double sigma_across, double reach, int threads,
-                              const std::vector<std::vector<double>*>& out) {
+                              const std::vector<std::vector<double>*>& out, const std::vector<Index>& at) {
   using internal::Neighborhood_gatherer;
   using internal::Thread_local;
   const std::size_t n = mesh.size(), m = values.size();
-  for (std::size_t k = 0; k < m; ++k) out[k]->resize(n);
+  for (std::size_t k = 0; k < m; ++k) out[k]->assign(n, 0.);
   const double along_weight = 1 / (2 * sigma_along * sigma_along);
   const double across_weight = 1 / (2 * sigma_across * sigma_across);
   Thread_local<Neighborhood_gatherer> gatherers([n] { return Neighborhood_gatherer(n); });
   Thread_local<std::vector<Index>> neighborhoods([] { return std::vector<Index>(); });
   Thread_local<std::vector<double>> sums([m] { return std::vector<double>(m); });
-  internal::parallel_for_each_index(n, threads, {}, [&](std::size_t i) {
+  internal::parallel_for_each_index(at.empty() ? n : at.size(), threads, {}, [&](std::size_t index) {
+    const std::size_t i = at.empty() ? index : std::size_t(at[index]);
     for (std::size_t k = 0; k < m; ++k) (*out[k])[i] = (*values[k])[i];
     const Eigen::Vector3d& s = across[i];
     if (s.isZero() || normals[i].isZero()) return;
@@ -55,7 +56,7 @@ void average_along_directions(const Array_mesh& mesh, const std::vector<double>&
                               double sigma_across, double reach, int threads, std::vector<double>& out) {
   average_along_directions(mesh, std::vector<const std::vector<double>*>{&values}, across, normals,
                            sigma_along, sigma_across, reach, threads,
-                           std::vector<std::vector<double>*>{&out});
+                           std::vector<std::vector<double>*>{&out}, {});
 }
 
 std::vector<double> smooth_along_field(const Array_mesh& mesh, const std::vector<double>& values,

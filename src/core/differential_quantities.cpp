@@ -60,13 +60,18 @@ class Differential_quantities_estimator {
     parallel_for_each_index(flat_.size(), settings_.threads, settings_.progress,
                             [&](std::size_t i) { fits[i] = fit_vertex(Index(i), scratch.local()); });
     out.resize(fits.size());
-    for (std::size_t i = 0; i < fits.size(); ++i) {
-      const Local_fit& fit = fits[i];
-      out[i] = fit.quantities;
-      result_.number_of_fallbacks += fit.quantities.is_fallback;
-      result_.number_of_widened += fit.is_widened;
-      result_.number_of_ill_conditioned += fit.is_ill_conditioned;
-    }
+    for (std::size_t i = 0; i < fits.size(); ++i) take(fits[i], out[i]);
+    return result_;
+  }
+
+  /// fits the vertices `only` into `out` (sized to the vertex count).
+  Differential_quantities_result run(const std::vector<Index>& only, std::vector<Jet_quantities>& out) {
+    std::vector<Local_fit> fits(only.size());
+    Thread_local<Scratch> scratch([this] { return Scratch(flat_.size()); });
+    parallel_for_each_index(only.size(), settings_.threads, settings_.progress,
+                            [&](std::size_t k) { fits[k] = fit_vertex(only[k], scratch.local()); });
+    out.assign(flat_.size(), Jet_quantities{});
+    for (std::size_t k = 0; k < only.size(); ++k) take(fits[k], out[only[k]]);
     return result_;
   }
 
@@ -136,6 +141,14 @@ class Differential_quantities_estimator {
     return finite ? fit : fallback(mesh_normal);
   }
 
+  /// writes `fit` to `out` and counts it.
+  void take(const Local_fit& fit, Jet_quantities& out) {
+    out = fit.quantities;
+    result_.number_of_fallbacks += fit.quantities.is_fallback;
+    result_.number_of_widened += fit.is_widened;
+    result_.number_of_ill_conditioned += fit.is_ill_conditioned;
+  }
+
   static Local_fit fallback(const Eigen::Vector3d& mesh_normal) {
     Local_fit fit;
     Jet_quantities& q = fit.quantities;
@@ -161,6 +174,15 @@ Differential_quantities_result estimate_differential_quantities(
   if (settings.solver == Jet_solver::cgal_svd)
     return internal::Differential_quantities_estimator<CGAL::Eigen_svd>(mesh, settings).run(out);
   return internal::Differential_quantities_estimator<Normal_equations_svd_traits>(mesh, settings).run(out);
+}
+
+Differential_quantities_result estimate_differential_quantities_at(
+    const Array_mesh& mesh, const Differential_quantities_settings& settings, const std::vector<Index>& only,
+    std::vector<Jet_quantities>& out) {
+  if (settings.solver == Jet_solver::cgal_svd)
+    return internal::Differential_quantities_estimator<CGAL::Eigen_svd>(mesh, settings).run(only, out);
+  return internal::Differential_quantities_estimator<Normal_equations_svd_traits>(mesh, settings)
+      .run(only, out);
 }
 
 }  // namespace prominent::core

@@ -9,10 +9,12 @@
 #include <prominent/core/smooth_field.h>
 
 #include "core/feature_direction_rule.h"
+#include "core/neighborhood.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 namespace prominent::core {
 
@@ -85,6 +87,47 @@ double disattenuated_correlation(const std::vector<double>& a, const std::vector
   const double signal_a = aa - noise_a * noise_a, signal_b = bb - noise_b * noise_b;
   if (!(signal_a > 0) || !(signal_b > 0)) return -1;
   return ab / std::sqrt(signal_a * signal_b);
+}
+
+/// the scale test reads every vertex of a mesh up to this size, and on a larger one this many vertices in
+/// `scale_test_patches` patches of nearby vertices spread over the vertex order (and the vertices their
+/// averages reach): its statistics need a sample, not every vertex, and the 2-ring jets of a million
+/// vertices would cost more than the rest of the test.
+constexpr std::size_t scale_test_vertices = 50000;
+constexpr std::size_t scale_test_patches = 64;
+
+/// The vertices the scale test averages at (`centres`; empty: all) and those it needs the jets of
+/// (`needed`; empty: all).
+struct Scale_test_sample {
+  std::vector<Index> centres, needed;
+};
+
+/// returns the sample of the scale test on `mesh` whose averages reach `reach` (mesh units).
+Scale_test_sample scale_test_sample(const Array_mesh& mesh, double reach) {
+  Scale_test_sample sample;
+  const std::size_t n = mesh.size();
+  if (n <= scale_test_vertices) return sample;
+  const std::size_t per_patch = scale_test_vertices / scale_test_patches;
+  internal::Neighborhood_gatherer gatherer(n);
+  std::vector<std::uint8_t> is_centre(n, 0), is_needed(n, 0);
+  std::vector<Index> patch, ball;
+  for (std::size_t p = 0; p < scale_test_patches; ++p) {
+    const Index seed = Index(p * n / scale_test_patches);
+    std::size_t previous = 0;
+    for (int rings = 1;; ++rings) {  // grow the patch ring by ring until it is large enough or stops
+      gatherer.gather_rings(mesh, seed, rings, patch);
+      if (patch.size() >= per_patch || patch.size() == previous) break;
+      previous = patch.size();
+    }
+    for (Index i : patch)
+      if (!is_centre[i]) is_centre[i] = 1, sample.centres.push_back(i);
+  }
+  for (Index i : sample.centres) {
+    gatherer.gather_ball(mesh, i, reach, ball);
+    for (Index j : ball)
+      if (!is_needed[j]) is_needed[j] = 1, sample.needed.push_back(j);
+  }
+  return sample;
 }
 
 }  // namespace
@@ -186,26 +229,38 @@ Field_values compute_prominent_field(const Array_mesh& mesh, const Field_setting
   // does at 2 rings?
   if (settings.is_scale_adaptive && result.adaptive_jet_radius > 0 && result.adaptive_smoothing > 0 &&
       settings.scale_agreement_threshold > 0 && result.is_solved) {
-    Differential_quantities_settings fine = settings.jets;
+    Differential_quantities_settings fine = with_execution(settings.jets, settings.threads, {});
     fine.radius = Length{};
+    const double l = mesh.median_edge_length;
+    const Along_field_settings smoothing;
+    const double along = result.adaptive_smoothing * l, across = smoothing.sigma_across.resolve(l);
+    const Scale_test_sample sample = scale_test_sample(mesh, smoothing.reach * along);
     std::vector<Jet_quantities> at_rings;
-    const Differential_quantities_result fine_result =
-        estimate_differential_quantities(mesh, with_execution(fine, settings.threads, {}), at_rings);
+    Differential_quantities_result fine_result =
+        sample.needed.empty() ? estimate_differential_quantities(mesh, fine, at_rings)
+                              : estimate_differential_quantities_at(mesh, fine, sample.needed, at_rings);
     std::vector<double> fine_curvatures(n);
     for (std::size_t i = 0; i < n; ++i)
       fine_curvatures[i] = normal_curvature(at_rings[i], values.prominent_directions[i]);
-    // both averaged along the field as the coloring averages kappa(s) (sigma across: its default)
+    // both averaged along the field as the coloring averages kappa(s), then compared at the sample
     std::vector<Eigen::Vector3d> field_normals(n);
     for (std::size_t i = 0; i < n; ++i) field_normals[i] = values.differential_quantities[i].normal;
-    const double l = mesh.median_edge_length;
-    const Along_field_settings smoothing;
     std::vector<double> fine_averaged, averaged;
     average_along_directions(mesh, {&fine_curvatures, &values.prominent_curvatures},
-                             values.prominent_directions, field_normals, result.adaptive_smoothing * l,
-                             smoothing.sigma_across.resolve(l), smoothing.reach, settings.threads,
-                             {&fine_averaged, &averaged});
+                             values.prominent_directions, field_normals, along, across, smoothing.reach,
+                             settings.threads, {&fine_averaged, &averaged}, sample.centres);
+    if (!sample.centres.empty()) {
+      std::vector<double> fine_at, at;
+      for (Index i : sample.centres) fine_at.push_back(fine_averaged[i]), at.push_back(averaged[i]);
+      fine_averaged = std::move(fine_at), averaged = std::move(at);
+    }
     result.scale_agreement = disattenuated_correlation(fine_averaged, averaged);
     if (result.scale_agreement >= 0 && result.scale_agreement < settings.scale_agreement_threshold) {
+      if (!sample.needed.empty()) {  // the jets of every vertex now
+        fine_result = estimate_differential_quantities(mesh, fine, at_rings);
+        for (std::size_t i = 0; i < n; ++i)
+          fine_curvatures[i] = normal_curvature(at_rings[i], values.prominent_directions[i]);
+      }
       result.is_fine_relief = true;
       values.differential_quantities = std::move(at_rings);
       result.differential_quantities = fine_result;

@@ -40,12 +40,13 @@ void average_along_directions(const Array_mesh& mesh, const std::vector<double>&
                               double sigma_across, double reach, int threads, std::vector<double>& out);
 
 /// `average_along_directions` of several scalars at once (`out[k]` from `values[k]`; one neighbourhood and
-/// one set of weights per vertex for all of them).
+/// one set of weights per vertex for all of them), at the vertices `at` only (empty: all; elsewhere `out`
+/// is 0), which reads `values` at the vertices within `reach` sigma_along of them only.
 void average_along_directions(const Array_mesh& mesh, const std::vector<const std::vector<double>*>& values,
                               const std::vector<Eigen::Vector3d>& across,
                               const std::vector<Eigen::Vector3d>& normals, double sigma_along,
                               double sigma_across, double reach, int threads,
-                              const std::vector<std::vector<double>*>& out);
+                              const std::vector<std::vector<double>*>& out, const std::vector<Index>& at);
 
 /// returns `values` averaged along the feature lines of `directions` (`average_along_directions` with the
 /// lengths of `settings` resolved with the mesh's median edge length). An empty `normals` stands for the

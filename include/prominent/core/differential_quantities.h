@@ -30,6 +30,12 @@ Differential_quantities_result estimate_differential_quantities(
     const Array_mesh& mesh, const Differential_quantities_settings& settings,
     std::vector<Jet_quantities>& out);
 
+/// as `estimate_differential_quantities`, for the vertices `only` (`out` is resized to the vertex count;
+/// the others are left default-constructed, and the result counts the fitted ones only).
+Differential_quantities_result estimate_differential_quantities_at(
+    const Array_mesh& mesh, const Differential_quantities_settings& settings, const std::vector<Index>& only,
+    std::vector<Jet_quantities>& out);
+
 }  // namespace core
 }  // namespace prominent
 
