@@ -180,9 +180,9 @@ TEST(ScanEstimates, TheScaleTestKeepsTheRadiusOnStepsAndNotOnValleysNarrowerThan
 }
 
 TEST(ScanEstimates, TheScaleTestSamplesALargeMeshAndThenFitsEveryVertex) {
-  // above 50 000 vertices the test reads patches of the mesh; a failed test then fits all vertices
+  // above 25 000 vertices the test reads patches of the mesh; a failed test then fits all vertices
   const prominent::Array_mesh valleys = validation_mesh("plane_incised_valleys", 0.15, 7, 60000);
-  ASSERT_GT(valleys.size(), 50000u);
+  ASSERT_GT(valleys.size(), 25000u);
   const prominent::Field_values fine = prominent::core::compute_prominent_field(valleys, {});
   ASSERT_TRUE(fine.result.is_fine_relief);
   prominent::Differential_quantities_settings rings;

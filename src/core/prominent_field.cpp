@@ -93,8 +93,8 @@ double disattenuated_correlation(const std::vector<double>& a, const std::vector
 /// `scale_test_patches` patches of nearby vertices spread over the vertex order (and the vertices their
 /// averages reach): its statistics need a sample, not every vertex, and the 2-ring jets of a million
 /// vertices would cost more than the rest of the test.
-constexpr std::size_t scale_test_vertices = 50000;
-constexpr std::size_t scale_test_patches = 64;
+constexpr std::size_t scale_test_vertices = 25000;
+constexpr std::size_t scale_test_patches = 32;
 
 /// The vertices the scale test averages at (`centres`; empty: all) and those it needs the jets of
 /// (`needed`; empty: all).
