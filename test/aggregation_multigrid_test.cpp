@@ -108,7 +108,9 @@ void expect_multigrid_solves_like_direct(const Complex_matrix& a, const Complex_
   Multigrid_cg<Complex_matrix> cg(a);
   ASSERT_EQ(cg.info(), Eigen::Success);
   EXPECT_GE(cg.preconditioner().number_of_levels(), 2u);
-  if (complexity > 0) EXPECT_LT(cg.preconditioner().operator_complexity(), complexity);
+  if (complexity > 0) {
+    EXPECT_LT(cg.preconditioner().operator_complexity(), complexity);
+  }
   cg.setTolerance(tight_residual);
   const Complex_vector z = cg.solveWithGuess(b, Complex_vector::Zero(a.rows()));
   EXPECT_EQ(cg.info(), Eigen::Success);
