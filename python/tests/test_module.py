@@ -32,6 +32,26 @@ def test_field_equals_cli_bit_for_bit(relief_file, tmp_path):
     assert largest_difference(python, cli) == 0.0
 
 
+def test_field_scale_options_equal_the_cli_on_a_noisy_scan(tmp_path):
+    # on a noisy scan the noise chooses the jets' radius; rings and scale_agreement act as in the CLI
+    noisy, triangles = relief(noise=0.2, seed=3)
+    path = str(tmp_path / "noisy.ply")
+    prominent.write_mesh(path, noisy, triangles)
+    for python_options, cli_options in (({"rings": 2}, ["--rings", "2"]),
+                                        ({"scale_agreement": 0}, ["--scale-agreement", "0"]),
+                                        ({"scale_agreement": 5}, ["--scale-agreement", "5"])):
+        run_cli("field", path, "-o", tmp_path / "f.ply", "--quiet", *cli_options)
+        _, _, cli = prominent.read_mesh(str(tmp_path / "f.ply"), properties=True)
+        python = prominent.field(noisy, triangles, **python_options)
+        assert largest_difference(python, cli) == 0.0, python_options
+    # the options matter here: 2 rings, and a test that always falls back, both differ from the defaults
+    defaults = prominent.field(noisy, triangles)
+    for options in ({"rings": 2}, {"scale_agreement": 5}):
+        assert largest_difference(prominent.field(noisy, triangles, **options), defaults) > 0, options
+    with pytest.raises(ValueError, match="scale_agreement"):
+        prominent.field(noisy, triangles, scale_agreement=-1)
+
+
 def test_enhance_equals_cli_bit_for_bit(relief_file, tmp_path):
     path, _, _ = relief_file
     noisy, triangles = relief(noise=0.2, seed=3)

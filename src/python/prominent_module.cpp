@@ -158,7 +158,12 @@ Field_settings field_settings_of(const py::dict& options, int threads) {
     if (!options.contains(name) || options[name].is_none()) return std::nullopt;
     return py::reinterpret_borrow<py::object>(options[name]);
   };
-  if (auto v = take("rings")) settings.jets.rings = number_in(v->cast<int>(), "rings", 1, 64);
+  if (auto v = take("rings")) {  // an explicit neighbourhood wins over the noise's, as in `prominent field`
+    settings.jets.rings = number_in(v->cast<int>(), "rings", 1, 64);
+    settings.is_scale_adaptive = false;
+  }
+  if (auto v = take("scale_agreement"))
+    settings.scale_agreement_threshold = number_in(v->cast<double>(), "scale_agreement", 0, HUGE_VAL);
   if (auto v = take("degree")) settings.jets.degree = number_in(v->cast<int>(), "degree", 2, 4);
   if (auto v = take("base_scale")) settings.base_scale = length_of(*v, "base_scale");
   if (auto v = take("fit_radius")) settings.fit_radius = length_of(*v, "fit_radius");
@@ -187,6 +192,7 @@ Field_settings field_settings_of(const py::dict& options, int threads) {
 
 /// the names of the field chain's keyword arguments.
 const std::vector<std::string> field_option_names{"rings",
+                                                  "scale_agreement",
                                                   "degree",
                                                   "base_scale",
                                                   "fit_radius",
@@ -753,12 +759,14 @@ Jet fitting (``prominent curvature``): a dict of float64 arrays named like its P
 k1 k2 t1_x t1_y t1_z t2_x t2_y t2_z mean_curvature gaussian_curvature`` and, for degree >= 3,
 ``b0 b1 b2 b3``. ``|k1| >= |k2|``; positive on convex bulges with outward normals.)doc";
 constexpr const char* field_doc =
-    R"doc(field(vertices, triangles, *, rings=2, degree=3, base_scale="8l", fit_radius="3.5l",
+    R"doc(field(vertices, triangles, *, rings=None, scale_agreement=1.1, degree=3, base_scale="8l", fit_radius="3.5l",
       curvature_threshold=3.0, residual_threshold=0.5, strength_threshold="1l", strength_noise_factor=3.0,
       bend_threshold="0l", bend_noise_factor=0.0,
       literal_edge_threshold=0.0, constraint_weight=0.1, representation="line", solver="cg", threads=0)
 
-The prominent field (``prominent field``): a dict of float64 arrays named like the PLY properties it
+The prominent field (``prominent field``): without ``rings`` the jets' neighbourhood follows the scan's
+noise, and ``scale_agreement`` is the scale test's threshold (``--scale-agreement``; 0: off). A dict of
+float64 arrays named like the PLY properties it
 writes: ``nx ny nz k1 k2 t1_x t1_y t1_z base_nx base_ny base_nz relief_x relief_y relief_z
 relief_residual relief_strength relief_bend alpha beta prominent_x prominent_y prominent_z
 prominent_curvature``. The prominent
