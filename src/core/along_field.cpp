@@ -55,8 +55,8 @@ void average_along_directions(const Array_mesh& mesh, const std::vector<double>&
                               const std::vector<Eigen::Vector3d>& normals, double sigma_along,
                               double sigma_across, double reach, int threads, std::vector<double>& out) {
   average_along_directions(mesh, std::vector<const std::vector<double>*>{&values}, across, normals,
-                           sigma_along, sigma_across, reach, threads,
-                           std::vector<std::vector<double>*>{&out}, {});
+                           sigma_along, sigma_across, reach, threads, std::vector<std::vector<double>*>{&out},
+                           {});
 }
 
 std::vector<double> smooth_along_field(const Array_mesh& mesh, const std::vector<double>& values,

@@ -17,6 +17,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 namespace prominent::internal {
@@ -55,13 +56,9 @@ class Differential_quantities_estimator {
 
   /// fits every vertex into `out`.
   Differential_quantities_result run(std::vector<Jet_quantities>& out) {
-    std::vector<Local_fit> fits(flat_.size());
-    Thread_local<Scratch> scratch([this] { return Scratch(flat_.size()); });
-    parallel_for_each_index(flat_.size(), settings_.threads, settings_.progress,
-                            [&](std::size_t i) { fits[i] = fit_vertex(Index(i), scratch.local()); });
-    out.resize(fits.size());
-    for (std::size_t i = 0; i < fits.size(); ++i) take(fits[i], out[i]);
-    return result_;
+    std::vector<Index> every(flat_.size());
+    std::iota(every.begin(), every.end(), Index(0));
+    return run(every, out);
   }
 
   /// fits the vertices `only` into `out` (sized to the vertex count).
