@@ -76,6 +76,61 @@ TEST(ScanEstimates, SampleLargeMeshesAndAgreeAcrossThreads) {
   EXPECT_NEAR(one.noise * one.median_edge_length, 0.2, 0.04);
 }
 
+/// a corrugation of wavelength `wavelength` and slope at most 0.4 over a grid of spacing 1, with Gaussian
+/// noise of `sigma` along z.
+Soup corrugation(double wavelength, double sigma, unsigned seed) {
+  const double amplitude = 0.4 * wavelength / (2 * M_PI);
+  Soup soup = prominent::test::make_height_field(
+      90, 0.2, seed, [&](double x, double) { return amplitude * std::sin(2 * M_PI * x / wavelength); });
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0, sigma);
+  for (auto& p : soup.points) p.z() += noise(random);
+  return soup;
+}
+
+prominent::Scan_estimates estimates_with_feature_scale(const Soup& soup, int threads = 0) {
+  prominent::Scan_estimate_settings settings;
+  settings.is_feature_scale_wanted = true;
+  settings.threads = threads;
+  return prominent::core::estimate_scan(array_mesh_of(soup), settings);
+}
+
+// The mean curvature of a corrugation is a sine of its wavelength: its autocorrelation is the cosine,
+// whose first zero is a quarter of the wavelength, with clean jets (2 rings) and with the noise's (radius
+// 3 l, whose own correlation lengthens a quarter wavelength of 2 l: by 0.37 l, so 8 l is tested clean).
+TEST(ScanEstimates, TheFeatureScaleReadsAQuarterOfACorrugationsWavelength) {
+  for (double sigma : {0.0, 0.2})
+    for (double wavelength : {8.0, 16.0, 24.0}) {
+      if (sigma > 0 && wavelength < 10) continue;
+      SCOPED_TRACE(testing::Message() << "noise " << sigma << ", wavelength " << wavelength);
+      const prominent::Scan_estimates estimates = estimates_with_feature_scale(corrugation(wavelength, sigma, 3));
+      EXPECT_GT(estimates.number_of_feature_samples, 2900u);
+      EXPECT_EQ(estimates.feature_jet_radius, prominent::noise_adapted_scales(estimates.noise).jet_radius);
+      EXPECT_EQ(estimates.feature_jet_radius > 0, sigma > 0);
+      EXPECT_NEAR(estimates.feature_scale * estimates.median_edge_length, wavelength / 4, 0.15 * wavelength / 4);
+    }
+}
+
+TEST(ScanEstimates, TheFeatureScaleIsMeasuredOnlyWhenAskedAndWhereThereIsCurvature) {
+  const Soup wavy = corrugation(16, 0, 5);
+  EXPECT_EQ(prominent::core::estimate_scan(array_mesh_of(wavy)).feature_scale, 0.0);  // not asked
+  // a plane has no curvature to correlate
+  const Soup plane = prominent::test::make_height_field(40, 0.2, 5, [](double, double) { return 0.0; });
+  EXPECT_EQ(estimates_with_feature_scale(plane).feature_scale, 0.0);
+  EXPECT_EQ(estimates_with_feature_scale(Soup{}).feature_scale, 0.0);
+  // curvature of one sign everywhere (a sphere) has no zero within the window
+  EXPECT_EQ(estimates_with_feature_scale(prominent::test::make_sphere(10, 4)).feature_scale, 0.0);
+}
+
+TEST(ScanEstimates, TheFeatureScaleDoesNotDependOnTheThreads) {
+  const Soup soup = corrugation(12, 0.2, 7);
+  const prominent::Scan_estimates one = estimates_with_feature_scale(soup, 1);
+  const prominent::Scan_estimates two = estimates_with_feature_scale(soup, 2);
+  EXPECT_GT(one.feature_scale, 0.0);
+  EXPECT_EQ(one.feature_scale, two.feature_scale);
+  EXPECT_EQ(one.number_of_feature_samples, two.number_of_feature_samples);
+}
+
 TEST(ScanEstimates, AreZeroOnAnEmptyMesh) {
   const prominent::Scan_estimates estimates = prominent::core::estimate_scan(prominent::Array_mesh{});
   EXPECT_EQ(estimates.noise, 0.);

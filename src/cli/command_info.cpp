@@ -61,6 +61,14 @@ void print_text(const io::Mesh_report& report) {
   std::printf("  bounding box         %s\n", describe_box(m.bounding_box).c_str());
   std::printf("  median edge length l %.6g\n", m.median_edge_length);
   std::printf("  noise (estimated)    %.3g l (%.3g)\n", m.noise, m.noise * m.median_edge_length);
+  const std::string jets = m.feature_jet_radius > 0 ? "jets of radius " + text(m.feature_jet_radius) + " l"
+                                                    : std::string("2-ring jets");
+  if (m.feature_scale > 0)
+    std::printf("  feature scale        %.3g l (%.3g), with %s\n", m.feature_scale,
+                m.feature_scale * m.median_edge_length, jets.c_str());
+  else
+    std::printf("  feature scale        not measured (no sign change of the curvature within 16 l, with %s)\n",
+                jets.c_str());
   if (report.read.repaired) {
     std::printf("  reading repairs it%s:\n",
                 report.read.vertex_order_preserved ? "" : " (vertex order and count change)");

@@ -1,6 +1,8 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include <prominent/core/scan_estimates.h>
 
+#include <prominent/core/differential_quantities.h>
+
 #include "core/neighborhood.h"
 #include "core/parallel.h"
 
@@ -9,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -67,6 +70,115 @@ double quantile(std::vector<double>& values, double q) {
   return values[k];
 }
 
+/// returns the vertex reached from `start` by moving to the neighbour nearest to `target` while one is
+/// nearer than the current vertex.
+Index nearest_by_descent(const Array_mesh& mesh, Index start, const Eigen::Vector3d& target) {
+  Index current = start;
+  double best = (mesh.points[current] - target).squaredNorm();
+  for (;;) {
+    Index next = current;
+    for (Index k = mesh.neighbor_offsets[current]; k < mesh.neighbor_offsets[current + 1]; ++k) {
+      const Index j = mesh.neighbors[k];
+      const double d = (mesh.points[j] - target).squaredNorm();
+      if (d < best) {
+        best = d;
+        next = j;
+      }
+    }
+    if (next == current) return current;
+    current = next;
+  }
+}
+
+constexpr Index no_vertex = std::numeric_limits<Index>::max();
+
+/// measures `estimates.feature_scale` (see `Scan_estimates`), `estimates.noise` being set.
+void estimate_feature_scale(const Array_mesh& mesh, const Scan_estimate_settings& settings,
+                            Scan_estimates& estimates) {
+  const std::size_t n = mesh.size();
+  const double l = mesh.median_edge_length;
+  const int lags = std::max(1, static_cast<int>(settings.feature_window / settings.feature_step));
+  const std::size_t samples = settings.feature_samples == 0 ? n : std::min(n, settings.feature_samples);
+  const double stride = double(n) / double(samples);
+  std::vector<Index> sampled(samples);
+  for (std::size_t s = 0; s < samples; ++s)
+    sampled[s] = Index(std::min(n - 1, static_cast<std::size_t>(double(s) * stride)));
+  std::sort(sampled.begin(), sampled.end());
+  sampled.erase(std::unique(sampled.begin(), sampled.end()), sampled.end());
+
+  // the jets of the coloring at this noise: 2 rings, or the radius the noise asks for
+  Differential_quantities_settings jets_settings;
+  jets_settings.threads = settings.threads;
+  const double radius = noise_adapted_scales(estimates.noise).jet_radius;
+  if (radius > 0) jets_settings.radius = edge_lengths(radius);
+  estimates.feature_jet_radius = radius;
+  std::vector<Jet_quantities> jets;
+  estimate_differential_quantities_at(mesh, jets_settings, sampled, jets);
+
+  // from each sampled vertex, walk along the surface to either side along t1 in steps of
+  // `feature_step` l: a point moved in the tangent plane of the vertex nearest to it, which the descent
+  // follows; the walk ends at a border (the point leaves the surface) or a vertex without a normal
+  std::vector<Index> walked(sampled.size() * std::size_t(2 * lags), no_vertex);
+  parallel_for_each_index(sampled.size(), settings.threads, {}, [&](std::size_t s) {
+    const Index start = sampled[s];
+    const Jet_quantities& q = jets[start];
+    if (q.is_fallback || q.t1.isZero()) return;
+    for (int side = 0; side < 2; ++side) {
+      Index current = start;
+      Eigen::Vector3d point = mesh.points[start], along = (side == 0 ? 1.0 : -1.0) * q.t1;
+      for (int k = 0; k < lags; ++k) {
+        point += settings.feature_step * l * along;
+        current = nearest_by_descent(mesh, current, point);
+        const Eigen::Vector3d normal = area_weighted_vertex_normal(mesh, current);
+        point -= (point - mesh.points[current]).dot(normal) * normal;
+        along = unit_or_zero(along - along.dot(normal) * normal);
+        if (normal.isZero() || along.isZero() || (point - mesh.points[current]).norm() > 0.75 * l) break;
+        walked[s * std::size_t(2 * lags) + std::size_t(side * lags + k)] = current;
+      }
+    }
+  });
+  std::vector<Index> reached;
+  std::vector<std::uint8_t> is_fitted(n, 0);
+  for (Index i : sampled) is_fitted[i] = 1;
+  for (Index j : walked)
+    if (j != no_vertex && !is_fitted[j]) {
+      is_fitted[j] = 1;
+      reached.push_back(j);
+    }
+  std::sort(reached.begin(), reached.end());
+  std::vector<Jet_quantities> reached_jets;
+  estimate_differential_quantities_at(mesh, jets_settings, reached, reached_jets);
+  for (Index j : reached) jets[j] = reached_jets[j];
+
+  // the autocorrelation, summed in the vertex order (the result does not depend on the threads)
+  const auto mean_curvature = [&](Index i) { return 0.5 * (jets[i].k1 + jets[i].k2); };
+  std::vector<double> products(std::size_t(lags), 0), squares(std::size_t(lags), 0);
+  std::size_t used = 0;
+  for (std::size_t s = 0; s < sampled.size(); ++s) {
+    const double h = mean_curvature(sampled[s]);
+    bool is_used = false;
+    for (int k = 0; k < 2 * lags; ++k) {
+      const Index j = walked[s * std::size_t(2 * lags) + std::size_t(k)];
+      if (j == no_vertex) continue;
+      products[std::size_t(k % lags)] += h * mean_curvature(j);
+      squares[std::size_t(k % lags)] += h * h;
+      is_used = true;
+    }
+    if (is_used) ++used;
+  }
+  estimates.number_of_feature_samples = used;
+  double previous = 1;  // the autocorrelation at lag 0
+  for (int k = 0; k < lags; ++k) {
+    if (!(squares[std::size_t(k)] > 0)) return;  // no curvature, or no walk this far
+    const double c = products[std::size_t(k)] / squares[std::size_t(k)];
+    if (c <= 0) {  // the first zero, between lags k and k + 1 (in steps)
+      estimates.feature_scale = (double(k) + previous / (previous - c)) * settings.feature_step;
+      return;
+    }
+    previous = c;
+  }
+}
+
 }  // namespace
 
 Scan_estimates estimate_scan(const Array_mesh& mesh, const Scan_estimate_settings& settings) {
@@ -97,6 +209,7 @@ Scan_estimates estimate_scan(const Array_mesh& mesh, const Scan_estimate_setting
   if (residuals.empty()) return estimates;
   estimates.noise = quantile(residuals, 0.5) / l;
   estimates.noise_p90 = quantile(residuals, 0.9) / l;
+  if (settings.is_feature_scale_wanted) estimate_feature_scale(mesh, settings, estimates);
   return estimates;
 }
 

@@ -191,7 +191,12 @@ Mesh_statistics compute_mesh_statistics(Mesh& mesh) {
   if (mesh.number_of_faces() > 0) {
     const Array_mesh flat = to_array_mesh(mesh);
     statistics.median_edge_length = flat.median_edge_length;
-    statistics.noise = core::estimate_scan(flat).noise;
+    Scan_estimate_settings settings;
+    settings.is_feature_scale_wanted = true;
+    const Scan_estimates estimates = core::estimate_scan(flat, settings);
+    statistics.noise = estimates.noise;
+    statistics.feature_scale = estimates.feature_scale;
+    statistics.feature_jet_radius = estimates.feature_jet_radius;
   }
   return statistics;
 }
@@ -264,7 +269,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Read_report, format, input_points, input_poly
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Mesh_statistics, vertices, faces, edges, border_edges, boundary_loops,
                                    connected_components, non_manifold_vertices, degenerate_faces,
                                    duplicate_faces, isolated_vertices, duplicate_points, bounding_box,
-                                   median_edge_length, noise)
+                                   median_edge_length, noise, feature_scale, feature_jet_radius)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Mesh_report, path, format, notes, soup, read, mesh, full_repair, problems)
 
 std::string write_mesh_report_json(const Mesh_report& report) {

@@ -3,8 +3,8 @@
 #define PROMINENT_CORE_SCAN_ESTIMATES_H
 
 // What a scan tells about itself before anything is computed on it: its noise level, measured robustly
-// from local fits, in units of its median edge length l. The enhancement and the coloring derive the
-// scales the user did not set from it.
+// from local fits, and the width of its relief's features, both in units of its median edge length l. The
+// enhancement and the coloring derive the scales the user did not set from the noise.
 
 #include <prominent/core/array_mesh.h>
 
@@ -23,6 +23,20 @@ struct Scan_estimates {
   /// the relief has many sharp features or the noise is uneven
   double noise_p90 = 0;
   std::size_t number_of_samples = 0;  ///< vertices fitted (at most `Scan_estimate_settings::samples`)
+  /// the relief's feature scale, in units of l, when `Scan_estimate_settings::is_feature_scale_wanted`:
+  /// the distance across the features over which their mean curvature keeps its sign, i.e. the first zero
+  /// of the autocorrelation of the jets' mean curvature H along the direction of largest curvature
+  /// (sum of H(p) H(p + d t1) over sampled vertices p, over the sum of H(p)^2; doc/method.md §13, "The
+  /// feature scale"). A corrugation of wavelength L reads L / 4, a tanh step of half-width w about w.
+  /// It cannot read below the jets' own correlation length (about 1.4 l at 2 rings on a clean scan and
+  /// at the noise's radius on a noisy one, where a plane of pure noise reads it too), nor above half of
+  /// `Scan_estimate_settings::feature_window`. 0: not measured (not asked for, no relief, or no zero
+  /// within the window, as where the base surface's curvature outweighs the relief's).
+  double feature_scale = 0;
+  /// the jets' radius the feature scale was measured with, in l (0: 2 rings); the radius the noise asks
+  /// for (`noise_adapted_scales`).
+  double feature_jet_radius = 0;
+  std::size_t number_of_feature_samples = 0;  ///< vertices whose walks entered the feature scale
 };
 
 /// The settings of `core::estimate_scan`.
@@ -31,6 +45,15 @@ struct Scan_estimate_settings {
   std::size_t samples = 200000;
   /// number of threads; 0 lets TBB choose, 1 runs sequentially. Results do not depend on it.
   int threads = 0;
+  /// whether to measure `Scan_estimates::feature_scale` as well (jets at about
+  /// `feature_samples` x (2 `feature_window` / `feature_step` + 1) vertices).
+  bool is_feature_scale_wanted = false;
+  /// the feature scale's sampled vertices, evenly spread over the vertex order (0: all).
+  std::size_t feature_samples = 3000;
+  /// how far the feature scale walks from each sampled vertex to either side, in l.
+  double feature_window = 16;
+  /// the spacing of the feature scale's lags, in l.
+  double feature_step = 0.5;
 };
 
 /// The scales the scan's noise asks for (doc/method.md §13: the rule, and the runs that chose it on the
@@ -49,7 +72,8 @@ Noise_adapted_scales noise_adapted_scales(double noise);
 
 namespace core {
 
-/// estimates the noise of `mesh` (see `Scan_estimates`); a mesh without usable 2-rings gets noise 0.
+/// estimates the noise of `mesh`, and its feature scale when asked (see `Scan_estimates`); a mesh without
+/// usable 2-rings gets noise 0.
 Scan_estimates estimate_scan(const Array_mesh& mesh, const Scan_estimate_settings& settings = {});
 
 }  // namespace core
