@@ -565,6 +565,36 @@ TEST(EnhanceRelief, UnfoldsFacesThatNoiseAlongTheSurfaceFolded) {
   EXPECT_EQ(created, 0u);
 }
 
+TEST(EnhanceRelief, FewerVerticesStayBehindUnderStrongNoiseAlongTheSurface) {
+  // noise along a plane as strong as along its normal (0.5 l each way) folds many faces over. The safety
+  // check of the normal filter's move keeps the faces facing along the filtered normals (here the plane's),
+  // not along the input's mollified normals, which the folded faces turn; a vertex it holds back tries a
+  // part of its move again once the others have moved. With the mollified normals and no second try, 397
+  // of the 3721 vertices stayed behind and the mean normal error was 8.96 degrees; now 332 and 6.55, still
+  // without new self-intersections
+  Mesh mesh = height_field([](double, double) { return 0.; }, 60);
+  const double l = prominent::internal::median_edge_length(mesh, mesh.points());
+  std::mt19937 random(5);
+  std::normal_distribution<double> noise(0, 0.5 * l);
+  for (Vertex v : mesh.vertices()) {
+    if (mesh.is_border(v)) continue;
+    const Vector3d p = to_eigen(mesh.point(v));
+    mesh.point(v) = Point(p.x() + noise(random), p.y() + noise(random), noise(random));
+  }
+  const auto intersecting_before = intersecting_pairs(mesh);
+  const auto result = prominent::enhance_relief(mesh, np::number_of_threads(2));
+  double error = 0;
+  for (auto f : mesh.faces())
+    error += std::acos(
+        std::clamp(face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); }).z(), -1., 1.));
+  error *= 180 / M_PI / double(mesh.number_of_faces());
+  EXPECT_LT(error, 7.5);
+  EXPECT_LT(result.number_of_held_back, 370u);
+  std::size_t created = 0;
+  for (const auto& pair : intersecting_pairs(mesh)) created += intersecting_before.count(pair) == 0;
+  EXPECT_EQ(created, 0u);
+}
+
 TEST(EnhanceRelief, SafetyCheckHoldsBackMovesThatWouldFlipFaces) {
   // a flow with a huge step along a tilted base normal (vertical moves could not fold a height field) folds
   // the eroded step over itself unless the safety check holds it back

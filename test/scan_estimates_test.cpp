@@ -103,11 +103,13 @@ TEST(ScanEstimates, TheFeatureScaleReadsAQuarterOfACorrugationsWavelength) {
     for (double wavelength : {8.0, 16.0, 24.0}) {
       if (sigma > 0 && wavelength < 10) continue;
       SCOPED_TRACE(testing::Message() << "noise " << sigma << ", wavelength " << wavelength);
-      const prominent::Scan_estimates estimates = estimates_with_feature_scale(corrugation(wavelength, sigma, 3));
+      const prominent::Scan_estimates estimates =
+          estimates_with_feature_scale(corrugation(wavelength, sigma, 3));
       EXPECT_GT(estimates.number_of_feature_samples, 2900u);
       EXPECT_EQ(estimates.feature_jet_radius, prominent::noise_adapted_scales(estimates.noise).jet_radius);
       EXPECT_EQ(estimates.feature_jet_radius > 0, sigma > 0);
-      EXPECT_NEAR(estimates.feature_scale * estimates.median_edge_length, wavelength / 4, 0.15 * wavelength / 4);
+      EXPECT_NEAR(estimates.feature_scale * estimates.median_edge_length, wavelength / 4,
+                  0.15 * wavelength / 4);
     }
 }
 

@@ -67,8 +67,9 @@ void print_text(const io::Mesh_report& report) {
     std::printf("  feature scale        %.3g l (%.3g), with %s\n", m.feature_scale,
                 m.feature_scale * m.median_edge_length, jets.c_str());
   else
-    std::printf("  feature scale        not measured (no sign change of the curvature within 16 l, with %s)\n",
-                jets.c_str());
+    std::printf(
+        "  feature scale        not measured (no sign change of the curvature within 16 l, with %s)\n",
+        jets.c_str());
   if (report.read.repaired) {
     std::printf("  reading repairs it%s:\n",
                 report.read.vertex_order_preserved ? "" : " (vertex order and count change)");

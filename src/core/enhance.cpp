@@ -143,6 +143,10 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     } else {
       for (iterations = 0; iterations < settings.normal_iterations; ++iterations) step();
     }
+    // the filtered normals are the surface the safety check keeps the faces facing along: under noise along
+    // the surface the input's own faces, folded over, turn its mollified normals (RESULTS-enhance.md,
+    // "The safety check's reference")
+    if (iterations > 0) enhancer.set_surface_normals(filter.normals());
     result.bilateral = enhancer.move_to(std::move(fitted));
     result.bilateral.iterations = iterations;
     result.bilateral.filter_scale = parameters.spatial_sigma;

@@ -71,6 +71,18 @@ class Move_safety {
     });
   }
 
+  /// makes `normals` (one unit normal per face, zero for none) the surface the faces must keep facing along,
+  /// in place of the mollified input normals: a better estimate of the surface where one is known, as the
+  /// filtered normals of the normal filter, which noise along the surface does not turn as it turns the
+  /// input's faces. The orientations are those of the faces of the input.
+  void set_surface_normals(const std::vector<Eigen::Vector3d>& normals) {
+    const std::size_t m = flat_.triangles.size();
+    parallel_for_each_index(m, threads_, {}, [&](std::size_t f) {
+      surface_normals_[f] = normals[f];
+      surface_orientations_[f] = orientation_against(flat_.points, Index(f), surface_normals_[f]);
+    });
+  }
+
   /// applies the moves `proposed` (new positions, equal to `points` where a vertex does not move) to
   /// `points`, holding back the vertices whose move would flip a face or create a self-intersection;
   /// sets `is_held_back[i]` for those and returns how many there were.

@@ -48,6 +48,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -293,19 +294,48 @@ class Relief_enhancer {
   }
 
   /// moves the vertices to `proposed` (one position per vertex; constrained vertices stay) through the
-  /// safety check when it is on, and returns what moved as a filter result.
+  /// safety check when it is on, and returns what moved as a filter result. A vertex the check holds back
+  /// tries again once the others have moved: the whole of its remaining move, then half, a quarter and an
+  /// eighth of it, so that it takes the largest of these parts that is safe (`retry_fractions`); it counts
+  /// as held back when it stops short of `proposed`.
   Bilateral_filter_result move_to(std::vector<Eigen::Vector3d> proposed) {
     Bilateral_filter_result result;
     result.number_of_vertices = flat_.size();
     result.median_edge_length = l_;
+    const std::size_t n = flat_.size();
     const std::vector<Eigen::Vector3d> start = flat_.points;
-    for (std::size_t i = 0; i < flat_.size(); ++i)
+    for (std::size_t i = 0; i < n; ++i)
       if (is_constrained_[i]) proposed[i] = flat_.points[i];
-    std::vector<std::uint8_t> is_held(flat_.size(), 0);
+    const std::vector<Eigen::Vector3d> target = proposed;
+    std::vector<std::uint8_t> is_held(n, 0);
     apply(proposed, is_held);
+    for (double fraction : retry_fractions) {
+      std::vector<Eigen::Vector3d> retry = flat_.points;
+      bool is_any_short = false;
+      for (std::size_t i = 0; i < n; ++i)
+        if (flat_.points[i] != target[i]) {
+          retry[i] = flat_.points[i] + fraction * (target[i] - flat_.points[i]);
+          is_any_short = true;
+        }
+      if (!is_any_short) break;
+      std::vector<std::uint8_t> is_held_again(n, 0);
+      apply(retry, is_held_again);
+    }
+    for (std::size_t i = 0; i < n; ++i) is_held[i] = flat_.points[i] != target[i];
     summarize(start, is_held, result.number_of_moved, result.number_of_held_back, result.largest_move);
     return result;
   }
+
+  /// makes `normals` (one unit normal per face) the surface the safety check keeps the faces facing along
+  /// (`Move_safety::set_surface_normals`); without the check, nothing.
+  void set_surface_normals(const std::vector<Eigen::Vector3d>& normals) {
+    if (!is_safe_) return;
+    if (!safety_) safety_.emplace(flat_, threads_);
+    safety_->set_surface_normals(normals);
+  }
+
+  /// the parts of its remaining move a vertex held back by `move_to` tries again, in turn.
+  static constexpr std::array<double, 4> retry_fractions = {1.0, 0.5, 0.25, 0.125};
 
   /// returns the number of vertices held back by the safety check so far, in any step.
   std::size_t number_of_held_back() const {
