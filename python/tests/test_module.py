@@ -200,6 +200,8 @@ def test_info_is_the_cli_json(relief_file):
     report = prominent.info(path)
     assert report == json.loads(run_cli("info", path, "--json").stdout)
     assert report["mesh"]["vertices"] == len(vertices)
+    # the relief's feature scale, with the jets it was measured with (0: 2 rings)
+    assert report["mesh"]["feature_scale"] > 0 and report["mesh"]["feature_jet_radius"] >= 0
 
 
 def test_render_shows_the_mesh_on_white():
