@@ -576,8 +576,14 @@ TEST(CliEnhance, WritesTheMeshWithItsVerticesAndFacesInEveryFormat) {
     const Cli_run run = directory.run("enhance " + quote(input) + " -o " + quote(output) + " --threads 2");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_TRUE(std::regex_search(
-        run.err, std::regex("step 1: guided normal filter, sigma_s = [0-9.e+-]+ \\(0.6 l\\), sigma_r = 0.35, "
-                            "iterations until the fitted surface is 1 x the estimated noise from the input")))
+        run.err,
+        std::regex("step 1: guided normal filter, sigma_s = [0-9.e+-]+ \\(0.6 l\\), sigma_r = auto \\(4 x "
+                   "the typical difference of neighbouring guidance normals\\), iterations until the "
+                   "fitted surface is 1 x the estimated noise from the input")))
+        << run.err;
+    // the automatic range sigma of the first and the last iteration
+    EXPECT_TRUE(
+        std::regex_search(run.err, std::regex("vertices held back; sigma_r [0-9.e+-]+ to [0-9.e+-]+\n")))
         << run.err;
     for (const std::string expected :
          {"step 2: flow off (--steps bilateral,flow", "field (computed once", "field solve: converged",

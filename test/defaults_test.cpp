@@ -100,6 +100,7 @@ std::map<std::string, Code_default> code_defaults() {
       {"Enhance_settings::vertex_iterations", of(enhance.vertex_iterations)},
       {"Enhance_settings::normal_scale", of(enhance.normal_scale)},
       {"Enhance_settings::normal_range_sigma", of(enhance.normal_range_sigma)},
+      {"Enhance_settings::normal_range_factor", of(enhance.normal_range_factor)},
       {"Enhance_settings::normal_along_factor", of(enhance.normal_along_factor)},
       {"Enhance_settings::normal_unguided_spread_factor", of(enhance.normal_unguided_spread_factor)},
       {"Enhance_settings::normal_discrepancy", of(enhance.normal_discrepancy)},
@@ -162,7 +163,9 @@ TEST(Defaults, ReadmeStatesTheCodeDefaults) {
         phrase("spatial sigma `--normal-scale`, default %g l", enhance.normal_scale.value),
         phrase("`--normal-along A` times wider along the field's feature curves, default %g",
                enhance.normal_along_factor),
-        phrase("range sigma `--normal-range`, default %g", enhance.normal_range_sigma),
+        phrase("range sigma `--normal-range`, default `auto`: each iteration `--normal-range-factor` times "
+               "(default %g)",
+               enhance.normal_range_factor),
         phrase("`--vertex-iterations` times (default %d)", enhance.vertex_iterations)})
     EXPECT_NE(readme.find(stated), std::string::npos) << "README: " << stated;
 

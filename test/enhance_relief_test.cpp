@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <random>
 #include <set>
@@ -364,6 +365,35 @@ TEST(NormalFilter, DenoisesACreaseAndKeepsItSharp) {
   }
   ASSERT_GT(crease_faces, 50u);
   EXPECT_LT(crease_error / double(crease_faces), 0.35 * input_error);
+}
+
+TEST(NormalFilter, TheAutomaticRangeSigmaFollowsTheScan) {
+  // the same noise (0.25 l along z) on a roof of two planes and on a surface of organic bumps: the
+  // guidance normals of neighbouring faces differ more among the bumps, so the automatic range sigma is
+  // wider there; it shrinks as the iterations remove the noise; a given sigma is used as given
+  const auto noisy = [](const std::function<double(double, double)>& height) {
+    Mesh mesh = height_field(height, 50);
+    std::mt19937 random(3);
+    std::normal_distribution<double> noise(0, 0.25 * 2.0 / 50);
+    for (Vertex v : mesh.vertices()) {
+      const Vector3d p = to_eigen(mesh.point(v));
+      mesh.point(v) = Point(p.x(), p.y(), p.z() + noise(random));
+    }
+    return mesh;
+  };
+  const auto roof = [](double x, double) { return -std::abs(x); };
+  const auto bumps = [](double x, double y) { return 0.06 * std::sin(9 * x) * std::cos(11 * y); };
+  const auto isotropic = np::filter_kind(prominent::Bilateral_filter_kind::normals).normal_along_factor(1);
+  Mesh roof_auto = noisy(roof), roof_fixed = noisy(roof), bumpy = noisy(bumps);
+  const auto on_roof = prominent::enhance_relief(roof_auto, isotropic);
+  const auto fixed = prominent::enhance_relief(roof_fixed, isotropic.normal_range_sigma(0.35));
+  const auto on_bumps = prominent::enhance_relief(bumpy, isotropic);
+  EXPECT_GT(on_bumps.bilateral.first_range_sigma, 2 * on_roof.bilateral.first_range_sigma);  // 0.97, 0.32
+  EXPECT_LT(on_roof.bilateral.last_range_sigma, 0.5 * on_roof.bilateral.first_range_sigma);  // 0.026
+  EXPECT_EQ(fixed.bilateral.first_range_sigma, 0.35);
+  EXPECT_EQ(fixed.bilateral.last_range_sigma, 0.35);
+  const std::vector<Vector3d> truth = positions(height_field(roof, 50));
+  EXPECT_LT(mean_normal_error(roof_auto, truth), mean_normal_error(roof_fixed, truth));  // 0.90, 0.92
 }
 
 TEST(NormalFilter, KeepsAPlanePlanar) {

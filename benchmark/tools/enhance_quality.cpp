@@ -417,6 +417,7 @@ struct Ours_overrides {
   int flow_iterations = prominent::Enhance_settings{}.flow_iterations;
   int tangential_iterations = prominent::Enhance_settings{}.tangential_iterations;
   double normal_range_sigma = prominent::Enhance_settings{}.normal_range_sigma;
+  double normal_range_factor = prominent::Enhance_settings{}.normal_range_factor;
   double normal_along_factor = prominent::Enhance_settings{}.normal_along_factor;
 };
 Ours_overrides ours_overrides;
@@ -431,6 +432,7 @@ Score run_defaults(const Case& c, int threads) {
                                           .flow_iterations(ours_overrides.flow_iterations)
                                           .tangential_iterations(ours_overrides.tangential_iterations)
                                           .normal_range_sigma(ours_overrides.normal_range_sigma)
+                                          .normal_range_factor(ours_overrides.normal_range_factor)
                                           .normal_along_factor(ours_overrides.normal_along_factor));
   Score s = score(c, mesh, std::to_string(result.bilateral.iterations) + " it.");
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -801,7 +803,10 @@ int main(int argc, char** argv) {
                  "\"ours, defaults\" with this many tangential relaxation iterations first")
       ->capture_default_str();
   app.add_option("--ours-normal-range", ours_overrides.normal_range_sigma,
-                 "\"ours, defaults\" with this range sigma of the normal filter")
+                 "\"ours, defaults\" with this range sigma of the normal filter (0: automatic)")
+      ->capture_default_str();
+  app.add_option("--ours-normal-range-factor", ours_overrides.normal_range_factor,
+                 "\"ours, defaults\" with the automatic range sigma this many times the typical difference")
       ->capture_default_str();
   app.add_option("--ours-normal-along", ours_overrides.normal_along_factor,
                  "\"ours, defaults\" with the normal filter this many times wider along the features")

@@ -43,6 +43,7 @@ Enhance_settings enhance_settings(const NamedParameters& np) {
   internal::override_from(np, internal_np::vertex_iterations, s.vertex_iterations);
   internal::override_from(np, internal_np::normal_scale, s.normal_scale);
   internal::override_from(np, internal_np::normal_range_sigma, s.normal_range_sigma);
+  internal::override_from(np, internal_np::normal_range_factor, s.normal_range_factor);
   internal::override_from(np, internal_np::normal_along_factor, s.normal_along_factor);
   internal::override_from(np, internal_np::normal_unguided_spread_factor, s.normal_unguided_spread_factor);
   internal::override_from(np, internal_np::normal_discrepancy, s.normal_discrepancy);
@@ -94,9 +95,8 @@ Enhancement_inputs enhancement_inputs(const Mesh_copy<TriangleMesh>& copy, const
 ///        `prominent_direction_map`, `base_normal_map` and `beta_map` (inputs; else computed by the field
 ///        chain), `do_safety_check`, `number_of_threads`, with `filter_kind(Bilateral_filter_kind::normals)`
 ///        `normal_iterations`, `vertex_iterations`, `normal_scale`, `normal_range_sigma`,
-///        `normal_along_factor`, `normal_unguided_spread_factor` and `normal_discrepancy`,
-///        `flow_on_features_only` (see `Enhance_settings`),
-///        and the parameters of
+///        `normal_range_factor`, `normal_along_factor`, `normal_unguided_spread_factor` and
+///        `normal_discrepancy`, `flow_on_features_only` (see `Enhance_settings`), and the parameters of
 ///        `compute_prominent_field`
 /// \pre the resolved `filter_scale` is positive and `inflation_factor` is not negative
 /// \return an `Enhancement_result`: what the field, the filter and the flow did

@@ -73,6 +73,7 @@
   X(vertex_iterations) /* see `Enhance_settings::vertex_iterations` */ \
   X(normal_scale) /* see `Enhance_settings::normal_scale` */ \
   X(normal_range_sigma) /* see `Enhance_settings::normal_range_sigma` */ \
+  X(normal_range_factor) /* see `Enhance_settings::normal_range_factor` */ \
   X(normal_unguided_spread_factor) /* see `Enhance_settings::normal_unguided_spread_factor` */ \
   X(normal_along_factor) /* see `Enhance_settings::normal_along_factor` */ \
   X(normal_discrepancy) /* see `Enhance_settings::normal_discrepancy` */ \

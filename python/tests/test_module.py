@@ -70,6 +70,14 @@ def test_enhance_equals_cli_bit_for_bit(relief_file, tmp_path):
     defaults = prominent.enhance(vertices, triangles)
     assert float(np.max(np.abs(defaults - cli_defaults))) == 0.0
     assert float(np.max(np.abs(defaults - python))) > 0  # the flow changed something
+    # the range sigma: automatic by default, a fixed one as the CLI's --normal-range
+    assert float(np.max(np.abs(prominent.enhance(vertices, triangles, normal_range="auto") - defaults))) == 0.0
+    run_cli("enhance", noisy_path, "-o", tmp_path / "fixed.ply", "--quiet", "--normal-range", "0.35")
+    cli_fixed, _ = prominent.read_mesh(str(tmp_path / "fixed.ply"))
+    fixed = prominent.enhance(vertices, triangles, normal_range=0.35)
+    assert float(np.max(np.abs(fixed - cli_fixed))) == 0.0 and float(np.max(np.abs(fixed - defaults))) > 0
+    with pytest.raises(ValueError, match="normal_range"):
+        prominent.enhance(vertices, triangles, normal_range="wide")
 
 
 def test_color_equals_cli_bit_for_bit(relief_file, tmp_path):

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
@@ -36,9 +37,10 @@ struct Enhance_options {
   std::string normal_iterations = settings.normal_iterations == automatic_iterations
                                       ? std::string("auto")
                                       : std::to_string(settings.normal_iterations);
-  std::string steps = "bilateral";  ///< the flow is off by default (`Enhance_settings::flow_iterations`)
-  std::string filter;               ///< a key of `filter_names`
-  std::string filter_neighborhood;  ///< a key of `neighborhood_names`
+  std::string normal_range = "auto";  ///< --normal-range: auto or a sigma
+  std::string steps = "bilateral";    ///< the flow is off by default (`Enhance_settings::flow_iterations`)
+  std::string filter;                 ///< a key of `filter_names`
+  std::string filter_neighborhood;    ///< a key of `neighborhood_names`
   Common_options common;
 };
 
@@ -67,6 +69,17 @@ int parse_iterations(const std::string& text, const std::string& option,
     throw Usage_error("invalid " + option + " '" + text + "': expected auto or a non-negative integer");
   if (value > maximum)
     throw Usage_error("invalid " + option + " '" + text + "': at most " + std::to_string(maximum));
+  return value;
+}
+
+/// returns the range sigma of --normal-range: 0 for "auto", else a number from 0.01 to 2; throws
+/// `Usage_error`.
+double parse_range_sigma(const std::string& text) {
+  if (text == "auto") return 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !(value >= 0.01 && value <= 2))
+    throw Usage_error("invalid --normal-range '" + text + "': expected auto or a number from 0.01 to 2");
   return value;
 }
 
@@ -113,7 +126,12 @@ void print_parameters(const Messages& messages, const Enhance_settings& settings
   } else if (is_normal_filter && settings.bilateral_iterations != 0) {
     line.str("");
     line << "step 1: guided normal filter, sigma_s = " << describe_length(settings.normal_scale, l)
-         << ", sigma_r = " << settings.normal_range_sigma << ", ";
+         << ", sigma_r = "
+         << (settings.normal_range_sigma > 0 ? text(settings.normal_range_sigma)
+                                             : text("auto (", settings.normal_range_factor,
+                                                    " x the typical difference of neighbouring guidance "
+                                                    "normals)"))
+         << ", ";
     if (settings.normal_iterations == automatic_iterations)
       line << "iterations until the fitted surface is " << settings.normal_discrepancy
            << " x the estimated noise from the input (at most " << automatic_normal_iteration_limit << ")";
@@ -166,7 +184,10 @@ void print_summary(const Messages& messages, const Enhancement_result& result) {
     messages.print(text(
         "normal filter: ", bilateral.iterations, " iterations, the fitted surface ",
         result.normal_discrepancy, " l from the input (RMS along the normals, winsorised), largest move ",
-        bilateral.largest_move / l, " l, ", bilateral.number_of_held_back, " vertices held back"));
+        bilateral.largest_move / l, " l, ", bilateral.number_of_held_back, " vertices held back; sigma_r ",
+        bilateral.first_range_sigma,
+        bilateral.last_range_sigma != bilateral.first_range_sigma ? text(" to ", bilateral.last_range_sigma)
+                                                                  : std::string()));
   else if (bilateral.iterations > 0)
     messages.print(text("bilateral: ", bilateral.iterations, " iterations, ", bilateral.mean_neighbors,
                         " neighbours per vertex, largest move ", bilateral.largest_move / l, " l, ",
@@ -204,6 +225,7 @@ void run_enhance(const Enhance_options& options) {
   if (!options.normal_scale.empty()) settings.normal_scale = parse_length(options.normal_scale);
   settings.flow_iterations = parse_iterations(options.flow_iterations, "--flow-iterations");
   settings.normal_iterations = parse_iterations(options.normal_iterations, "--normal-iterations");
+  settings.normal_range_sigma = parse_range_sigma(options.normal_range);
   settings.bilateral_iterations =
       parse_iterations(options.bilateral_iterations, "--bilateral-iterations", 1000);
   settings.tangential_iterations =
@@ -323,9 +345,14 @@ Command add_enhance_command(CLI::App& app) {
         add_length_option(command, "--normal-scale", options.normal_scale,
                           "with --filter normals: sigma of the spatial Gaussian over face centroids",
                           settings.normal_scale);
-        add_number_option(command, "--normal-range", settings.normal_range_sigma,
-                          "with --filter normals: sigma of the range Gaussian of normal differences", 0.01,
-                          2.0);
+        command
+            .add_option("--normal-range", options.normal_range,
+                        "with --filter normals: sigma of the range Gaussian of normal differences (0.01 to "
+                        "2), or auto: each iteration --normal-range-factor times how much the guidance "
+                        "normals of neighbouring faces typically differ")
+            ->capture_default_str();
+        add_number_option(command, "--normal-range-factor", settings.normal_range_factor,
+                          "with --normal-range auto: the multiple of the typical difference", 0.5, 20.0);
         add_number_option(command, "--normal-along", settings.normal_along_factor,
                           "with --filter normals: how much wider the spatial Gaussian is along the feature "
                           "curves (1: isotropic, no field needed)",

@@ -101,6 +101,7 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     internal::Normal_filter_parameters parameters;
     parameters.spatial_sigma = settings.normal_scale.resolve(l);
     parameters.range_sigma = settings.normal_range_sigma;
+    parameters.range_factor = settings.normal_range_factor;
     parameters.along_factor = settings.normal_along_factor;
     parameters.directions = is_steered ? &directions : nullptr;
     parameters.feature_weights = is_steered && !betas.empty() ? &betas : nullptr;
@@ -150,6 +151,10 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     result.bilateral = enhancer.move_to(std::move(fitted));
     result.bilateral.iterations = iterations;
     result.bilateral.filter_scale = parameters.spatial_sigma;
+    if (!filter.range_sigmas().empty()) {
+      result.bilateral.first_range_sigma = filter.range_sigmas().front();
+      result.bilateral.last_range_sigma = filter.range_sigmas().back();
+    }
     // of the result, after the safety check held some moves back
     result.normal_discrepancy =
         internal::normal_discrepancy(mesh, mesh.points, original, is_constrained, settings.threads) / l;

@@ -46,6 +46,9 @@ Eigen::Vector3d face_direction(const Array_mesh& mesh, Index f,
   return unit_or_zero(sum - sum.dot(normal) * normal);
 }
 
+/// the smallest automatic range sigma (a difference of unit normals: about 0.06 degrees).
+constexpr double minimal_range_sigma = 1e-3;
+
 /// returns the median (the upper one of an even count) of `values`, which must not be empty.
 double median_of(std::vector<double> values) {
   const auto middle = values.begin() + std::ptrdiff_t(values.size() / 2);
@@ -103,7 +106,6 @@ void Normal_filter::set_points(const std::vector<Eigen::Vector3d>& points) {
 void Normal_filter::iterate(int iterations) {
   const std::size_t m = mesh_.triangles.size();
   const double spatial = 1 / (2 * parameters_.spatial_sigma * parameters_.spatial_sigma);
-  const double range = 1 / (2 * parameters_.range_sigma * parameters_.range_sigma);
   guidance_.resize(m);
   patch_means_.resize(m);
   patch_spreads_.resize(m);
@@ -140,6 +142,28 @@ void Normal_filter::iterate(int iterations) {
       }
     }
     const std::vector<Eigen::Vector3d>& compared = parameters_.is_guided ? guidance_ : normals_;
+    double sigma = parameters_.range_sigma;
+    if (!(sigma > 0)) {
+      // automatic: a multiple of how much the compared normals of neighbouring faces typically differ,
+      // which is small on a scan of flat parts and creases, larger on one of organic detail, and shrinks
+      // as the iterations remove the noise
+      typical_.assign(m, 0);
+      parallel_for_each_index(m, parameters_.threads, {}, [&](std::size_t f) {
+        double sum = 0;
+        std::size_t count = 0;
+        for (Index k = offsets_[f]; k < offsets_[f + 1]; ++k) {
+          const Index j = ring_[k];
+          if (j == f || !(areas_[j] > 0)) continue;
+          sum += (compared[f] - compared[j]).squaredNorm();
+          ++count;
+        }
+        typical_[f] = count > 0 ? sum / double(count) : 0;
+      });
+      sigma = m > 0 ? std::max(minimal_range_sigma, parameters_.range_factor * std::sqrt(median_of(typical_)))
+                    : minimal_range_sigma;
+    }
+    range_sigmas_.push_back(sigma);
+    const double range = 1 / (2 * sigma * sigma);
     parallel_for_each_index(m, parameters_.threads, {}, [&](std::size_t f) {
       if (!(areas_[f] > 0)) {
         next_[f] = normals_[f];

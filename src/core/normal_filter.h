@@ -27,9 +27,13 @@ namespace prominent::internal {
 
 /// The parameters of `Normal_filter`.
 struct Normal_filter_parameters {
-  double spatial_sigma = 0;   ///< sigma of the spatial Gaussian of the centroid distance, mesh units
-  double range_sigma = 0.35;  ///< sigma of the range Gaussian of |n_i - n_j| (unit normals)
-  bool is_guided = true;      ///< compare guidance normals (most consistent patch) in the range weight
+  double spatial_sigma = 0;  ///< sigma of the spatial Gaussian of the centroid distance, mesh units
+  /// sigma of the range Gaussian of |n_i - n_j| (unit normals); 0: automatic, each iteration
+  /// `range_factor` times the typical difference of the compared normals of neighbouring faces (the square
+  /// root of the median over the faces of the mean squared difference to the faces around them)
+  double range_sigma = 0.35;
+  double range_factor = 4;  ///< with automatic `range_sigma`
+  bool is_guided = true;    ///< compare guidance normals (most consistent patch) in the range weight
   /// with `is_guided`: a face whose most consistent patch strays more than this many times the median
   /// over the faces (the squared deviation of its normals from their mean, the largest one) compares its
   /// own normal instead; 0: never.
@@ -57,12 +61,14 @@ class Normal_filter {
   const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
   /// returns the number of iterations run so far.
   int iterations() const { return iterations_; }
+  /// returns the range sigma of each iteration run so far.
+  const std::vector<double>& range_sigmas() const { return range_sigmas_; }
 
  private:
   const Array_mesh& mesh_;
   Normal_filter_parameters parameters_;
   std::vector<Eigen::Vector3d> centroids_, normals_, across_, guidance_, patch_means_, next_;
-  std::vector<double> areas_, along_sigma_, patch_spreads_, best_spreads_;
+  std::vector<double> areas_, along_sigma_, patch_spreads_, best_spreads_, typical_, range_sigmas_;
   std::vector<Index> offsets_, ring_;
   int iterations_ = 0;
 };

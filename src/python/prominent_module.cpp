@@ -444,9 +444,9 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
                             const py::kwargs& options) {
   check_keywords(options,
                  {"sigma_c", "bilateral_iterations", "inflation", "flow_iterations", "steps", "filter",
-                  "normal_iterations", "normal_discrepancy", "normal_scale", "normal_range", "normal_along",
-                  "vertex_iterations", "flow_on_features", "pre_smoothing", "flow_step", "flow_cap",
-                  "height_radius", "tangential_iterations"},
+                  "normal_iterations", "normal_discrepancy", "normal_scale", "normal_range",
+                  "normal_range_factor", "normal_along", "vertex_iterations", "flow_on_features",
+                  "pre_smoothing", "flow_step", "flow_cap", "height_radius", "tangential_iterations"},
                  true, "enhance");
   Enhance_settings settings;
   settings.threads = number_in(threads, "threads", 0, 4096);
@@ -476,8 +476,17 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
   settings.normal_discrepancy = number_in(option(options, "normal_discrepancy", settings.normal_discrepancy),
                                           "normal_discrepancy", 0.1, 10);
   length("normal_scale", settings.normal_scale);
-  settings.normal_range_sigma =
-      number_in(option(options, "normal_range", settings.normal_range_sigma), "normal_range", 0.01, 2);
+  if (options.contains("normal_range") && !options["normal_range"].is_none()) {
+    const py::handle value = options["normal_range"];
+    if (py::isinstance<py::str>(value) && value.cast<std::string>() == "auto")
+      settings.normal_range_sigma = 0;
+    else if (py::isinstance<py::str>(value))
+      throw py::value_error("normal_range: expected \"auto\" or a number from 0.01 to 2");
+    else
+      settings.normal_range_sigma = number_in(value.cast<double>(), "normal_range", 0.01, 2);
+  }
+  settings.normal_range_factor = number_in(
+      option(options, "normal_range_factor", settings.normal_range_factor), "normal_range_factor", 0.5, 20);
   settings.normal_along_factor =
       number_in(option(options, "normal_along", settings.normal_along_factor), "normal_along", 1, 10);
   settings.vertex_iterations = number_in(option(options, "vertex_iterations", settings.vertex_iterations),
@@ -774,7 +783,7 @@ direction is a line field (v and -v are the same direction). Raises RuntimeError
 constexpr const char* enhance_doc =
     R"doc(enhance(vertices, triangles, *, sigma_c="1.75l", bilateral_iterations="auto", inflation=1.0,
         flow_iterations=5, steps="bilateral", filter="normals", normal_iterations="auto",
-        normal_discrepancy=1.0, normal_scale="0.6l", normal_range=0.35, normal_along=3.0,
+        normal_discrepancy=1.0, normal_scale="0.6l", normal_range="auto", normal_range_factor=4.0, normal_along=3.0,
         vertex_iterations=10, flow_on_features=False, pre_smoothing=1, flow_step="0.08l",
         flow_cap="0.1l", height_radius="3l", threads=0, **field_options)
 
@@ -784,7 +793,9 @@ the paper's bilateral filter); the inverse-curvature flow runs only when ``steps
 (``steps="bilateral,flow"``, for a relief known to be eroded). ``bilateral_iterations``, ``flow_iterations``
 and ``normal_iterations`` take ``"auto"``
 (``bilateral_iterations``: 4, or 0 on a scan whose estimated noise is below 0.05 l), and so does
-``tangential_iterations`` (the relaxation before the filter: 1, or 0 below 0.05 l).)doc";
+``tangential_iterations`` (the relaxation before the filter: 1, or 0 below 0.05 l). ``normal_range="auto"``:
+each iteration ``normal_range_factor`` times how much the guidance normals of neighbouring faces typically
+differ, as ``--normal-range auto``.)doc";
 constexpr const char* color_doc =
     R"doc(color(vertices, triangles, *, method="prominent", lambda_=0.0, transfer="arctan",
       colormap="grey", smooth_along=None, smooth_across=None, threads=0, **field_options)

@@ -111,8 +111,18 @@ struct Enhance_settings {
   /// vertex with a face are its neighbours; adjacent centroids lie about 0.58 l apart).
   Length normal_scale = edge_lengths(0.6);
   /// with `filter_kind = normals`: sigma of the range Gaussian of the difference of unit (guidance)
-  /// normals.
-  double normal_range_sigma = 0.35;
+  /// normals; 0 (the default): automatic, each iteration `normal_range_factor` times how much the guidance
+  /// normals of neighbouring faces typically differ (the square root of the median over the faces of the
+  /// mean squared difference to the faces around them). That is small on flat parts and creases, larger
+  /// on organic detail, and it shrinks as the iterations remove the noise. Against the fixed 0.35 of
+  /// before, it lowered the normal error on all four real denoising pairs (Julius 6.30 to 6.24 degrees,
+  /// Nicolò 6.47 to 6.27, Fandisk 2.47 to 2.23, Block 3.32 to 3.19) and won 26 instead of 24 of the 33
+  /// noisy validation cases of the tuning seed (benchmark/RESULTS-enhance.md, "The range sigma from the
+  /// scan").
+  double normal_range_sigma = 0;
+  /// with automatic `normal_range_sigma`: the multiple of the typical difference. 3 wins more validation
+  /// cases (29 of 33) and costs Julius 0.4 degrees; 4 is the largest that betters every real pair.
+  double normal_range_factor = 4;
   /// with `filter_kind = normals`: the spatial sigma along the feature curves over the one across them,
   /// where the field's beta says there is a feature (1: isotropic, the field is not needed). 3 lowers the
   /// normal error on the four real denoising pairs by 0.1-0.2 degrees on the busts and raises it by at most
@@ -180,6 +190,8 @@ struct Bilateral_filter_result {
   double inflation_factor = 0;          ///< mu of the inflating pass after each iteration (0: none)
   double mean_neighbors = 0;            ///< vertices averaged over per vertex (last iteration)
   bool is_one_ring = false;             ///< over the 1-ring (the paper's N(p)), not the 2 sigma_c ball
+  /// with the normal filter: the range sigma of its first and its last iteration (equal when fixed)
+  double first_range_sigma = 0, last_range_sigma = 0;
 };
 
 /// Why the inverse-curvature flow stopped.
