@@ -565,20 +565,27 @@ TEST(EnhanceRelief, FlipsNoFaceAndCreatesNoSelfIntersection) {
     }
 }
 
-TEST(EnhanceRelief, UnfoldsFacesThatNoiseAlongTheSurfaceFolded) {
-  // a plane whose vertices the noise pushed along it as far as along its normal (0.4 l each way): many
-  // faces face downwards. The safety check lets a folded face unfold, never an unfolded one fold, so the
-  // enhancement at its defaults leaves hardly any face folded and creates no self-intersection (with the
-  // rule of earlier versions, that no face may turn against its own input normal, most stayed folded)
-  Mesh mesh = height_field([](double, double) { return 0.; }, 50);
+/// a plane z = 0 over a grid of `cells` x `cells`, its interior vertices moved by Gaussian noise of `sigma`
+/// l along each axis, along the plane as much as across it.
+Mesh plane_with_noise_along_and_across(int cells, double sigma, unsigned seed) {
+  Mesh mesh = height_field([](double, double) { return 0.; }, cells);
   const double l = prominent::internal::median_edge_length(mesh, mesh.points());
-  std::mt19937 random(11);
-  std::normal_distribution<double> noise(0, 0.4 * l);
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0, sigma * l);
   for (Vertex v : mesh.vertices()) {
     if (mesh.is_border(v)) continue;
     const Vector3d p = to_eigen(mesh.point(v));
     mesh.point(v) = Point(p.x() + noise(random), p.y() + noise(random), noise(random));
   }
+  return mesh;
+}
+
+TEST(EnhanceRelief, UnfoldsFacesThatNoiseAlongTheSurfaceFolded) {
+  // a plane whose vertices the noise pushed along it as far as along its normal (0.4 l each way): many
+  // faces face downwards. The safety check lets a folded face unfold, never an unfolded one fold, so the
+  // enhancement at its defaults leaves hardly any face folded and creates no self-intersection (with the
+  // rule of earlier versions, that no face may turn against its own input normal, most stayed folded)
+  Mesh mesh = plane_with_noise_along_and_across(50, 0.4, 11);
   const auto folded = [](const Mesh& m) {
     std::size_t count = 0;
     for (auto f : m.faces())
@@ -599,18 +606,11 @@ TEST(EnhanceRelief, FewerVerticesStayBehindUnderStrongNoiseAlongTheSurface) {
   // noise along a plane as strong as along its normal (0.5 l each way) folds many faces over. The safety
   // check of the normal filter's move keeps the faces facing along the filtered normals (here the plane's),
   // not along the input's mollified normals, which the folded faces turn; a vertex it holds back tries a
-  // part of its move again once the others have moved. With the mollified normals and no second try, 397
-  // of the 3721 vertices stayed behind and the mean normal error was 8.96 degrees; now 332 and 6.55, still
+  // part of its move again once the others have moved. With the mollified normals and no second try (and
+  // the fixed range sigma of then, 0.35), 397 of the 3721 vertices stayed behind and the mean normal error
+  // was 8.96 degrees; with both, 332 and 6.55; at today's automatic range sigma 350 and 6.86, still
   // without new self-intersections
-  Mesh mesh = height_field([](double, double) { return 0.; }, 60);
-  const double l = prominent::internal::median_edge_length(mesh, mesh.points());
-  std::mt19937 random(5);
-  std::normal_distribution<double> noise(0, 0.5 * l);
-  for (Vertex v : mesh.vertices()) {
-    if (mesh.is_border(v)) continue;
-    const Vector3d p = to_eigen(mesh.point(v));
-    mesh.point(v) = Point(p.x() + noise(random), p.y() + noise(random), noise(random));
-  }
+  Mesh mesh = plane_with_noise_along_and_across(60, 0.5, 5);
   const auto intersecting_before = intersecting_pairs(mesh);
   const auto result = prominent::enhance_relief(mesh, np::number_of_threads(2));
   double error = 0;
