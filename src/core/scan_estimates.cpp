@@ -146,9 +146,12 @@ void estimate_feature_scale(const Array_mesh& mesh, const Scan_estimate_settings
       reached.push_back(j);
     }
   std::sort(reached.begin(), reached.end());
-  std::vector<Jet_quantities> reached_jets;
-  estimate_differential_quantities_at(mesh, jets_settings, reached, reached_jets);
-  for (Index j : reached) jets[j] = reached_jets[j];
+  // the second fit resets every vertex's jet (one array of the vertex count, not two): keep the samples'
+  std::vector<Jet_quantities> sampled_jets;
+  sampled_jets.reserve(sampled.size());
+  for (Index i : sampled) sampled_jets.push_back(jets[i]);
+  estimate_differential_quantities_at(mesh, jets_settings, reached, jets);
+  for (std::size_t s = 0; s < sampled.size(); ++s) jets[sampled[s]] = sampled_jets[s];
 
   // the autocorrelation, summed in the vertex order (the result does not depend on the threads)
   const auto mean_curvature = [&](Index i) { return 0.5 * (jets[i].k1 + jets[i].k2); };
