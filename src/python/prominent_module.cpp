@@ -760,7 +760,9 @@ split) and one line per repair made (empty when none was needed).)doc";
 constexpr const char* info_doc = R"doc(info(path)
 
 Returns what ``prominent info --json PATH`` prints, as a dict: the counts of the soup as stored and of the
-mesh read, the bounding box, the median edge length, the estimated noise, the repairs and the problems.)doc";
+mesh read, the bounding box, the median edge length, the estimated noise, the relief's feature scale
+(``mesh["feature_scale"]`` in l, 0 when not measured, with ``mesh["feature_jet_radius"]``), the repairs and
+the problems.)doc";
 constexpr const char* curvature_doc =
     R"doc(curvature(vertices, triangles, *, rings=2, radius=None, degree=3, cgal_svd=False, threads=0)
 
