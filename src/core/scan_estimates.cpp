@@ -70,6 +70,17 @@ double quantile(std::vector<double>& values, double q) {
   return values[k];
 }
 
+/// returns `samples` vertices of the `n` (0: all), evenly spread over the vertex order, in increasing order.
+std::vector<Index> evenly_spread(std::size_t n, std::size_t samples) {
+  if (samples == 0 || samples > n) samples = n;
+  const double stride = double(n) / double(samples);
+  std::vector<Index> spread(samples);
+  for (std::size_t s = 0; s < samples; ++s)
+    spread[s] = Index(std::min(n - 1, static_cast<std::size_t>(double(s) * stride)));
+  spread.erase(std::unique(spread.begin(), spread.end()), spread.end());
+  return spread;
+}
+
 /// returns the vertex reached from `start` by moving to the neighbour nearest to `target` while one is
 /// nearer than the current vertex.
 Index nearest_by_descent(const Array_mesh& mesh, Index start, const Eigen::Vector3d& target) {
@@ -98,13 +109,7 @@ void estimate_feature_scale(const Array_mesh& mesh, const Scan_estimate_settings
   const std::size_t n = mesh.size();
   const double l = mesh.median_edge_length;
   const int lags = std::max(1, static_cast<int>(settings.feature_window / settings.feature_step));
-  const std::size_t samples = settings.feature_samples == 0 ? n : std::min(n, settings.feature_samples);
-  const double stride = double(n) / double(samples);
-  std::vector<Index> sampled(samples);
-  for (std::size_t s = 0; s < samples; ++s)
-    sampled[s] = Index(std::min(n - 1, static_cast<std::size_t>(double(s) * stride)));
-  std::sort(sampled.begin(), sampled.end());
-  sampled.erase(std::unique(sampled.begin(), sampled.end()), sampled.end());
+  const std::vector<Index> sampled = evenly_spread(n, settings.feature_samples);
 
   // the jets of the coloring at this noise: 2 rings, or the radius the noise asks for
   Differential_quantities_settings jets_settings;
@@ -190,14 +195,13 @@ Scan_estimates estimate_scan(const Array_mesh& mesh, const Scan_estimate_setting
   estimates.median_edge_length = l;
   const std::size_t n = mesh.size();
   if (n == 0 || !(l > 0)) return estimates;
-  const std::size_t samples = settings.samples == 0 ? n : std::min(n, settings.samples);
-  const double stride = double(n) / double(samples);
-  std::vector<double> residuals(samples, std::numeric_limits<double>::quiet_NaN());
+  const std::vector<Index> sampled = evenly_spread(n, settings.samples);
+  std::vector<double> residuals(sampled.size(), std::numeric_limits<double>::quiet_NaN());
   Thread_local<internal::Neighborhood_gatherer> gatherers([n] { return internal::Neighborhood_gatherer(n); });
   Thread_local<std::vector<Index>> rings([] { return std::vector<Index>(); });
   Thread_local<std::vector<Eigen::Vector3d>> points([] { return std::vector<Eigen::Vector3d>(); });
-  parallel_for_each_index(samples, settings.threads, {}, [&](std::size_t s) {
-    const Index i = Index(std::min(n - 1, static_cast<std::size_t>(double(s) * stride)));
+  parallel_for_each_index(sampled.size(), settings.threads, {}, [&](std::size_t s) {
+    const Index i = sampled[s];
     std::vector<Index>& ring = rings.local();
     gatherers.local().gather_rings(mesh, i, 2, ring);
     std::vector<Eigen::Vector3d>& local = points.local();
