@@ -577,13 +577,18 @@ TEST(CliEnhance, WritesTheMeshWithItsVerticesAndFacesInEveryFormat) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_TRUE(std::regex_search(
         run.err,
-        std::regex("step 1: guided normal filter, sigma_s = [0-9.e+-]+ \\(0.6 l\\), sigma_r = auto \\(4 x "
-                   "the typical difference of neighbouring guidance normals\\), iterations until the "
-                   "fitted surface is 1 x the estimated noise from the input")))
+        std::regex(
+            "step 1: guided normal filter, sigma_s = [0-9.e+-]+ \\(0.6 l\\), sigma_r = auto \\(a "
+            "multiple of the typical difference of neighbouring guidance normals, from the feature "
+            "scale\\), iterations until the fitted surface is 1 x the estimated noise from the input")))
         << run.err;
-    // the automatic range sigma of the first and the last iteration
+    // the automatic range sigma of the first and the last iteration, and the factor the feature scale chose
+    EXPECT_TRUE(std::regex_search(
+        run.err, std::regex("vertices held back; sigma_r [0-9.e+-]+ to [0-9.e+-]+ \\([0-9.]+ x the typical "
+                            "difference\\)\n")))
+        << run.err;
     EXPECT_TRUE(
-        std::regex_search(run.err, std::regex("vertices held back; sigma_r [0-9.e+-]+ to [0-9.e+-]+\n")))
+        std::regex_search(run.err, std::regex("feature scale (\\(estimated\\): [0-9.]+ l|: not measured)")))
         << run.err;
     for (const std::string expected :
          {"step 2: flow off (--steps bilateral,flow", "field (computed once", "field solve: converged",
@@ -657,6 +662,8 @@ TEST(CliEnhance, BadOptionValuesExitTwoWithoutOutput) {
       {enhance + " --flow-iterations often", "invalid --flow-iterations 'often'"},
       {enhance + " --flow-iterations -3", "invalid --flow-iterations '-3'"},
       {enhance + " --steps smooth", "invalid --steps 'smooth'"},
+      {enhance + " --normal-range-factor wide", "invalid --normal-range-factor 'wide'"},
+      {enhance + " --normal-range-factor 0.1", "invalid --normal-range-factor '0.1'"},
       {enhance + " --steps ,", "no step given"},
       {enhance + " --filter median", "--filter"},
       {enhance + " --flow-step x", "--flow-step"},

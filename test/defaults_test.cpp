@@ -101,6 +101,15 @@ std::map<std::string, Code_default> code_defaults() {
       {"Enhance_settings::normal_scale", of(enhance.normal_scale)},
       {"Enhance_settings::normal_range_sigma", of(enhance.normal_range_sigma)},
       {"Enhance_settings::normal_range_factor", of(enhance.normal_range_factor)},
+      {"Feature_adapted_range_factor::narrow_feature_scale",
+       of(prominent::Feature_adapted_range_factor::narrow_feature_scale)},
+      {"Feature_adapted_range_factor::wide_feature_scale",
+       of(prominent::Feature_adapted_range_factor::wide_feature_scale)},
+      {"Feature_adapted_range_factor::narrow_factor",
+       of(prominent::Feature_adapted_range_factor::narrow_factor)},
+      {"Feature_adapted_range_factor::wide_factor", of(prominent::Feature_adapted_range_factor::wide_factor)},
+      {"Feature_adapted_range_factor::unmeasured_factor",
+       of(prominent::Feature_adapted_range_factor::unmeasured_factor)},
       {"Enhance_settings::normal_along_factor", of(enhance.normal_along_factor)},
       {"Enhance_settings::normal_unguided_spread_factor", of(enhance.normal_unguided_spread_factor)},
       {"Enhance_settings::normal_discrepancy", of(enhance.normal_discrepancy)},
@@ -154,6 +163,7 @@ TEST(Defaults, ReadmeStatesTheCodeDefaults) {
       << "the field command's defaults";
 
   const prominent::Enhance_settings enhance;
+  using F = prominent::Feature_adapted_range_factor;
   for (const std::string& stated :
        {phrase("`sigma_c = S`, default %g l", enhance.filter_scale.value),
         phrase("`--bilateral-iterations N`, default `auto`: %d", prominent::automatic_bilateral_iterations),
@@ -163,9 +173,13 @@ TEST(Defaults, ReadmeStatesTheCodeDefaults) {
         phrase("spatial sigma `--normal-scale`, default %g l", enhance.normal_scale.value),
         phrase("`--normal-along A` times wider along the field's feature curves, default %g",
                enhance.normal_along_factor),
-        phrase("range sigma `--normal-range`, default `auto`: each iteration `--normal-range-factor` times "
-               "(default %g)",
-               enhance.normal_range_factor),
+        std::string("range sigma `--normal-range`, default `auto`: each iteration `--normal-range-factor` "
+                    "times"),
+        phrase("`--normal-range-factor` defaults to `auto`: from the scan's feature scale (printed), %g for "
+               "features narrower than %g l, rising linearly to %g for features wider than %g l, %g when the "
+               "feature scale is not measured",
+               F::narrow_factor, F::narrow_feature_scale, F::wide_factor, F::wide_feature_scale,
+               F::unmeasured_factor),
         phrase("`--vertex-iterations` times (default %d)", enhance.vertex_iterations)})
     EXPECT_NE(readme.find(stated), std::string::npos) << "README: " << stated;
 
@@ -192,6 +206,7 @@ TEST(Defaults, SettingsCommentsStateTheCodeDefaults) {
 
   const std::string enhancement = as_prose(read_source_file("include/prominent/core/enhancement.h"));
   const prominent::Enhance_settings enhance;
+  using F = prominent::Feature_adapted_range_factor;
   for (const std::string& stated :
        {phrase("%g l and %d iterations", enhance.filter_scale.value,
                prominent::automatic_bilateral_iterations),

@@ -23,6 +23,7 @@
 #include <iterator>
 #include <random>
 #include <set>
+#include <string>
 #include <utility>
 
 namespace {
@@ -292,7 +293,10 @@ TEST(NormalFilter, OutliersDoNotEndTheFilterEarly) {
 TEST(NormalFilter, ANarrowRidgeIsGuidedByItsOwnNormals) {
   // a ridge 1.5 edges wide on a plane, noise 0.15 l: no vertex-ring patch lies on one side of it, so the
   // guidance (a patch's mean) would blur it; the faces whose best patch strays far more than the median
-  // one compare their own normals, and the ridge comes out closer to the truth
+  // one compare their own normals, and the ridge comes out closer to the truth. At the fixed range factor
+  // of 4: at the factor this ridge's feature scale gives (about 2) both reach about 6 degrees, every face
+  // guided slightly better; on the validation set's ridge and valley families the rule still wins there
+  // (benchmark/RESULTS-enhance.md, "The range factor from the feature scale")
   const double h = 2.0 / 60;
   const auto ridge = [&](double x, double) { return 1.5 * std::max(0.0, 1.5 * h - std::abs(x)); };
   const Mesh clean = height_field(ridge, 60);
@@ -306,7 +310,8 @@ TEST(NormalFilter, ANarrowRidgeIsGuidedByItsOwnNormals) {
   }
   const auto ridge_error = [&](double factor) {
     Mesh mesh = input;
-    prominent::enhance_relief(mesh, np::normal_unguided_spread_factor(factor).number_of_threads(2));
+    prominent::enhance_relief(
+        mesh, np::normal_unguided_spread_factor(factor).normal_range_factor(4).number_of_threads(2));
     double error = 0;
     std::size_t count = 0;
     for (auto f : mesh.faces()) {
@@ -394,6 +399,44 @@ TEST(NormalFilter, TheAutomaticRangeSigmaFollowsTheScan) {
   EXPECT_EQ(fixed.bilateral.last_range_sigma, 0.35);
   const std::vector<Vector3d> truth = positions(height_field(roof, 50));
   EXPECT_LT(mean_normal_error(roof_auto, truth), mean_normal_error(roof_fixed, truth));  // 0.90, 0.92
+}
+
+TEST(NormalFilter, TheRangeFactorFollowsTheFeatureScale) {
+  using F = prominent::Feature_adapted_range_factor;
+  EXPECT_EQ(prominent::feature_adapted_range_factor(0), F::unmeasured_factor);  // not measured
+  EXPECT_EQ(prominent::feature_adapted_range_factor(1.0), F::narrow_factor);
+  EXPECT_EQ(prominent::feature_adapted_range_factor(F::wide_feature_scale + 5), F::wide_factor);
+  EXPECT_DOUBLE_EQ(
+      prominent::feature_adapted_range_factor(0.5 * (F::narrow_feature_scale + F::wide_feature_scale)),
+      0.5 * (F::narrow_factor + F::wide_factor));
+  // at 0.3 l of noise: narrow ridges (crest radius 0.3 l) read a small feature scale and get a narrow range
+  // weight, which keeps them (the fixed factor of 4 of before averaged them away in the first iterations:
+  // 9.45 against 6.70 degrees on the validation set's 20 000-vertex case); broad rounded steps read a large
+  // one and get a wide weight
+  const auto run = [](const std::string& family, std::size_t vertices, double factor, double& error) {
+    const auto relief = prominent::synthetic::generate_relief(
+        prominent::synthetic::validation_family(family, vertices, 0.3, 1));
+    Mesh mesh = relief_mesh(relief, relief.input_positions);
+    const auto result = prominent::enhance_relief(mesh, np::number_of_threads(2).normal_range_factor(factor));
+    error = mean_normal_error(mesh, relief.clean_positions);
+    return result;
+  };
+  double ridges_error = 0, ridges_fixed_error = 0, wide_error = 0;
+  const auto ridges = run("plane_raised_ridges", 8000, 0, ridges_error);
+  const auto ridges_fixed = run("plane_raised_ridges", 8000, 4, ridges_fixed_error);
+  // (steps 8 l wide need more vertices than the strokes of the motif at 8000, which they would round)
+  const auto wide = run("plane_raised_rounded_wide", 20000, 0, wide_error);
+  ASSERT_GT(ridges.scan.feature_scale, 0.);
+  ASSERT_GT(wide.scan.feature_scale, ridges.scan.feature_scale);
+  EXPECT_EQ(ridges.bilateral.range_factor,
+            prominent::feature_adapted_range_factor(ridges.scan.feature_scale));
+  EXPECT_LT(ridges.bilateral.range_factor, 3.);
+  EXPECT_GT(wide.bilateral.range_factor, 4.);
+  EXPECT_LT(ridges_error, 0.9 * ridges_fixed_error) << ridges_error << " against " << ridges_fixed_error;
+  // a given factor is used as given, and the feature scale is then not measured
+  EXPECT_EQ(ridges_fixed.bilateral.range_factor, 4.);
+  EXPECT_EQ(ridges_fixed.scan.feature_scale, 0.);
+  EXPECT_EQ(ridges_fixed.scan.number_of_feature_samples, 0u);
 }
 
 TEST(NormalFilter, KeepsAPlanePlanar) {

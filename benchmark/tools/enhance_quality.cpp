@@ -419,6 +419,7 @@ struct Ours_overrides {
   double normal_range_sigma = prominent::Enhance_settings{}.normal_range_sigma;
   double normal_range_factor = prominent::Enhance_settings{}.normal_range_factor;
   double normal_along_factor = prominent::Enhance_settings{}.normal_along_factor;
+  double normal_unguided_spread_factor = prominent::Enhance_settings{}.normal_unguided_spread_factor;
 };
 Ours_overrides ours_overrides;
 
@@ -426,14 +427,15 @@ Ours_overrides ours_overrides;
 Score run_defaults(const Case& c, int threads) {
   Mesh mesh = c.input;
   const auto start = std::chrono::steady_clock::now();
-  const prominent::Enhancement_result result =
-      prominent::enhance_relief(mesh, np::number_of_threads(threads)
-                                          .bilateral_iterations(ours_overrides.bilateral_iterations)
-                                          .flow_iterations(ours_overrides.flow_iterations)
-                                          .tangential_iterations(ours_overrides.tangential_iterations)
-                                          .normal_range_sigma(ours_overrides.normal_range_sigma)
-                                          .normal_range_factor(ours_overrides.normal_range_factor)
-                                          .normal_along_factor(ours_overrides.normal_along_factor));
+  const prominent::Enhancement_result result = prominent::enhance_relief(
+      mesh, np::number_of_threads(threads)
+                .bilateral_iterations(ours_overrides.bilateral_iterations)
+                .flow_iterations(ours_overrides.flow_iterations)
+                .tangential_iterations(ours_overrides.tangential_iterations)
+                .normal_range_sigma(ours_overrides.normal_range_sigma)
+                .normal_range_factor(ours_overrides.normal_range_factor)
+                .normal_along_factor(ours_overrides.normal_along_factor)
+                .normal_unguided_spread_factor(ours_overrides.normal_unguided_spread_factor));
   Score s = score(c, mesh, std::to_string(result.bilateral.iterations) + " it.");
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
@@ -806,7 +808,12 @@ int main(int argc, char** argv) {
                  "\"ours, defaults\" with this range sigma of the normal filter (0: automatic)")
       ->capture_default_str();
   app.add_option("--ours-normal-range-factor", ours_overrides.normal_range_factor,
-                 "\"ours, defaults\" with the automatic range sigma this many times the typical difference")
+                 "\"ours, defaults\" with the automatic range sigma this many times the typical difference "
+                 "(0: from the feature scale)")
+      ->capture_default_str();
+  app.add_option(
+         "--ours-normal-unguided", ours_overrides.normal_unguided_spread_factor,
+         "\"ours, defaults\" with this spread factor of the faces guided by their own normals (0: none)")
       ->capture_default_str();
   app.add_option("--ours-normal-along", ours_overrides.normal_along_factor,
                  "\"ours, defaults\" with the normal filter this many times wider along the features")

@@ -78,6 +78,14 @@ def test_enhance_equals_cli_bit_for_bit(relief_file, tmp_path):
     assert float(np.max(np.abs(fixed - cli_fixed))) == 0.0 and float(np.max(np.abs(fixed - defaults))) > 0
     with pytest.raises(ValueError, match="normal_range"):
         prominent.enhance(vertices, triangles, normal_range="wide")
+    # its factor: from the feature scale by default, a fixed one as the CLI's --normal-range-factor
+    assert float(np.max(np.abs(prominent.enhance(vertices, triangles, normal_range_factor="auto") - defaults))) == 0.0
+    run_cli("enhance", noisy_path, "-o", tmp_path / "factor.ply", "--quiet", "--normal-range-factor", "3")
+    cli_factor, _ = prominent.read_mesh(str(tmp_path / "factor.ply"))
+    factor = prominent.enhance(vertices, triangles, normal_range_factor=3)
+    assert float(np.max(np.abs(factor - cli_factor))) == 0.0
+    with pytest.raises(ValueError, match="normal_range_factor"):
+        prominent.enhance(vertices, triangles, normal_range_factor="wide")
 
 
 def test_color_equals_cli_bit_for_bit(relief_file, tmp_path):

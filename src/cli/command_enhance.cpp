@@ -37,10 +37,11 @@ struct Enhance_options {
   std::string normal_iterations = settings.normal_iterations == automatic_iterations
                                       ? std::string("auto")
                                       : std::to_string(settings.normal_iterations);
-  std::string normal_range = "auto";  ///< --normal-range: auto or a sigma
-  std::string steps = "bilateral";    ///< the flow is off by default (`Enhance_settings::flow_iterations`)
-  std::string filter;                 ///< a key of `filter_names`
-  std::string filter_neighborhood;    ///< a key of `neighborhood_names`
+  std::string normal_range = "auto";         ///< --normal-range: auto or a sigma
+  std::string normal_range_factor = "auto";  ///< --normal-range-factor: auto or a multiple
+  std::string steps = "bilateral";  ///< the flow is off by default (`Enhance_settings::flow_iterations`)
+  std::string filter;               ///< a key of `filter_names`
+  std::string filter_neighborhood;  ///< a key of `neighborhood_names`
   Common_options common;
 };
 
@@ -80,6 +81,18 @@ double parse_range_sigma(const std::string& text) {
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !(value >= 0.01 && value <= 2))
     throw Usage_error("invalid --normal-range '" + text + "': expected auto or a number from 0.01 to 2");
+  return value;
+}
+
+/// returns the range factor of --normal-range-factor: 0 for "auto", else a number from 0.5 to 20; throws
+/// `Usage_error`.
+double parse_range_factor(const std::string& text) {
+  if (text == "auto") return 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !(value >= 0.5 && value <= 20))
+    throw Usage_error("invalid --normal-range-factor '" + text +
+                      "': expected auto or a number from 0.5 to 20");
   return value;
 }
 
@@ -128,9 +141,11 @@ void print_parameters(const Messages& messages, const Enhance_settings& settings
     line << "step 1: guided normal filter, sigma_s = " << describe_length(settings.normal_scale, l)
          << ", sigma_r = "
          << (settings.normal_range_sigma > 0 ? text(settings.normal_range_sigma)
-                                             : text("auto (", settings.normal_range_factor,
-                                                    " x the typical difference of neighbouring guidance "
-                                                    "normals)"))
+             : settings.normal_range_factor > 0
+                 ? text("auto (", settings.normal_range_factor,
+                        " x the typical difference of neighbouring guidance normals)")
+                 : std::string("auto (a multiple of the typical difference of neighbouring guidance normals, "
+                               "from the feature scale)"))
          << ", ";
     if (settings.normal_iterations == automatic_iterations)
       line << "iterations until the fitted surface is " << settings.normal_discrepancy
@@ -180,6 +195,12 @@ void print_summary(const Messages& messages, const Enhancement_result& result) {
   if (result.scan.number_of_samples > 0)
     messages.print(text("noise (estimated from ", result.scan.number_of_samples,
                         " vertices): ", result.scan.noise, " l (", result.scan.noise * l, ")"));
+  if (result.scan.number_of_feature_samples > 0 || result.scan.feature_scale > 0)
+    messages.print(result.scan.feature_scale > 0
+                       ? text("feature scale (estimated): ", result.scan.feature_scale, " l (",
+                              result.scan.feature_scale * l, ")")
+                       : std::string("feature scale: not measured (no sign change of the curvature across "
+                                     "the features)"));
   if (result.normal_discrepancy > 0)
     messages.print(text(
         "normal filter: ", bilateral.iterations, " iterations, the fitted surface ",
@@ -187,7 +208,9 @@ void print_summary(const Messages& messages, const Enhancement_result& result) {
         bilateral.largest_move / l, " l, ", bilateral.number_of_held_back, " vertices held back; sigma_r ",
         bilateral.first_range_sigma,
         bilateral.last_range_sigma != bilateral.first_range_sigma ? text(" to ", bilateral.last_range_sigma)
-                                                                  : std::string()));
+                                                                  : std::string(),
+        bilateral.range_factor > 0 ? text(" (", bilateral.range_factor, " x the typical difference)")
+                                   : std::string()));
   else if (bilateral.iterations > 0)
     messages.print(text("bilateral: ", bilateral.iterations, " iterations, ", bilateral.mean_neighbors,
                         " neighbours per vertex, largest move ", bilateral.largest_move / l, " l, ",
@@ -226,6 +249,7 @@ void run_enhance(const Enhance_options& options) {
   settings.flow_iterations = parse_iterations(options.flow_iterations, "--flow-iterations");
   settings.normal_iterations = parse_iterations(options.normal_iterations, "--normal-iterations");
   settings.normal_range_sigma = parse_range_sigma(options.normal_range);
+  settings.normal_range_factor = parse_range_factor(options.normal_range_factor);
   settings.bilateral_iterations =
       parse_iterations(options.bilateral_iterations, "--bilateral-iterations", 1000);
   settings.tangential_iterations =
@@ -351,8 +375,12 @@ Command add_enhance_command(CLI::App& app) {
                         "2), or auto: each iteration --normal-range-factor times how much the guidance "
                         "normals of neighbouring faces typically differ")
             ->capture_default_str();
-        add_number_option(command, "--normal-range-factor", settings.normal_range_factor,
-                          "with --normal-range auto: the multiple of the typical difference", 0.5, 20.0);
+        command
+            .add_option("--normal-range-factor", options.normal_range_factor,
+                        "with --normal-range auto: the multiple of the typical difference (0.5 to 20), or "
+                        "auto: from the scan's feature scale, 2 for features narrower than 1.75 l to 6 for "
+                        "features wider than 3.5 l (4 when the feature scale is not measured)")
+            ->capture_default_str();
         add_number_option(command, "--normal-along", settings.normal_along_factor,
                           "with --filter normals: how much wider the spatial Gaussian is along the feature "
                           "curves (1: isotropic, no field needed)",

@@ -79,11 +79,15 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
   // the input's noise, estimated once, before any step moves it, when a step derives a parameter from it;
   // a scan without measurable noise is neither relaxed nor filtered (benchmark/RESULTS-enhance.md, "Clean
   // scans")
+  const bool is_range_factor_automatic = is_normal_filter && settings.bilateral_iterations != 0 &&
+                                         !(settings.normal_range_sigma > 0) &&
+                                         !(settings.normal_range_factor > 0);
   if ((settings.tangential_iterations == automatic_iterations && settings.bilateral_iterations != 0) ||
       settings.bilateral_iterations == automatic_iterations ||
-      (is_normal_filter && settings.normal_iterations == automatic_iterations)) {
+      (is_normal_filter && settings.normal_iterations == automatic_iterations) || is_range_factor_automatic) {
     Scan_estimate_settings scan_settings;
     scan_settings.threads = settings.threads;
+    scan_settings.is_feature_scale_wanted = is_range_factor_automatic;
     result.scan = estimate_scan(mesh, scan_settings);
   }
   const bool is_quiet = result.scan.noise < Noise_adapted_scales::quiet_noise;
@@ -102,6 +106,8 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     parameters.spatial_sigma = settings.normal_scale.resolve(l);
     parameters.range_sigma = settings.normal_range_sigma;
     parameters.range_factor = settings.normal_range_factor;
+    if (!(parameters.range_factor > 0))
+      parameters.range_factor = feature_adapted_range_factor(result.scan.feature_scale);
     parameters.along_factor = settings.normal_along_factor;
     parameters.directions = is_steered ? &directions : nullptr;
     parameters.feature_weights = is_steered && !betas.empty() ? &betas : nullptr;
@@ -154,6 +160,7 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     if (!filter.range_sigmas().empty()) {
       result.bilateral.first_range_sigma = filter.range_sigmas().front();
       result.bilateral.last_range_sigma = filter.range_sigmas().back();
+      result.bilateral.range_factor = parameters.range_factor;
     }
     // of the result, after the safety check held some moves back
     result.normal_discrepancy =
@@ -183,3 +190,16 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
 }
 
 }  // namespace prominent::core
+
+namespace prominent {
+
+double feature_adapted_range_factor(double feature_scale) {
+  using F = Feature_adapted_range_factor;
+  if (!(feature_scale > 0)) return F::unmeasured_factor;
+  const double t = std::clamp(
+      (feature_scale - F::narrow_feature_scale) / (F::wide_feature_scale - F::narrow_feature_scale), 0.0,
+      1.0);
+  return F::narrow_factor + t * (F::wide_factor - F::narrow_factor);
+}
+
+}  // namespace prominent

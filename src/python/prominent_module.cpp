@@ -485,8 +485,15 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
     else
       settings.normal_range_sigma = number_in(value.cast<double>(), "normal_range", 0.01, 2);
   }
-  settings.normal_range_factor = number_in(
-      option(options, "normal_range_factor", settings.normal_range_factor), "normal_range_factor", 0.5, 20);
+  if (options.contains("normal_range_factor") && !options["normal_range_factor"].is_none()) {
+    const py::handle value = options["normal_range_factor"];
+    if (py::isinstance<py::str>(value) && value.cast<std::string>() == "auto")
+      settings.normal_range_factor = 0;
+    else if (py::isinstance<py::str>(value))
+      throw py::value_error("normal_range_factor: expected \"auto\" or a number from 0.5 to 20");
+    else
+      settings.normal_range_factor = number_in(value.cast<double>(), "normal_range_factor", 0.5, 20);
+  }
   settings.normal_along_factor =
       number_in(option(options, "normal_along", settings.normal_along_factor), "normal_along", 1, 10);
   settings.vertex_iterations = number_in(option(options, "vertex_iterations", settings.vertex_iterations),
@@ -785,7 +792,7 @@ direction is a line field (v and -v are the same direction). Raises RuntimeError
 constexpr const char* enhance_doc =
     R"doc(enhance(vertices, triangles, *, sigma_c="1.75l", bilateral_iterations="auto", inflation=1.0,
         flow_iterations=5, steps="bilateral", filter="normals", normal_iterations="auto",
-        normal_discrepancy=1.0, normal_scale="0.6l", normal_range="auto", normal_range_factor=4.0, normal_along=3.0,
+        normal_discrepancy=1.0, normal_scale="0.6l", normal_range="auto", normal_range_factor="auto", normal_along=3.0,
         vertex_iterations=10, flow_on_features=False, pre_smoothing=1, flow_step="0.08l",
         flow_cap="0.1l", height_radius="3l", threads=0, **field_options)
 
@@ -797,7 +804,8 @@ and ``normal_iterations`` take ``"auto"``
 (``bilateral_iterations``: 4, or 0 on a scan whose estimated noise is below 0.05 l), and so does
 ``tangential_iterations`` (the relaxation before the filter: 1, or 0 below 0.05 l). ``normal_range="auto"``:
 each iteration ``normal_range_factor`` times how much the guidance normals of neighbouring faces typically
-differ, as ``--normal-range auto``.)doc";
+differ, as ``--normal-range auto``; ``normal_range_factor="auto"``: from the scan's feature scale, 2 to 6, as
+``--normal-range-factor auto``.)doc";
 constexpr const char* color_doc =
     R"doc(color(vertices, triangles, *, method="prominent", lambda_=0.0, transfer="arctan",
       colormap="grey", smooth_along=None, smooth_across=None, threads=0, **field_options)

@@ -55,6 +55,22 @@ constexpr int default_flow_iterations = 5;
 /// the iteration cap of the normal filter's automatic mode.
 constexpr int automatic_normal_iteration_limit = 64;
 
+/// The guided normal filter's range factor the scan's feature scale asks for
+/// (`Scan_estimates::feature_scale`; doc/method.md §13, "The range factor"): the narrower the relief's
+/// features, the larger the true normal differences between neighbouring faces that the range weight must not
+/// average, so the smaller the multiple of their typical difference. From `narrow_feature_scale` l down the
+/// factor is `narrow_factor`, from `wide_feature_scale` l up `wide_factor`, linear between; a scan whose
+/// feature scale is not measured (as a noisy CAD model, whose base curvature keeps one sign) gets
+/// `unmeasured_factor`. Chosen on the validation set's tuning seed 1 and the four real denoising pairs,
+/// reported on seed 101 (benchmark/RESULTS-enhance.md, "The range factor from the feature scale").
+struct Feature_adapted_range_factor {
+  static constexpr double narrow_feature_scale = 1.75, wide_feature_scale = 3.5;
+  static constexpr double narrow_factor = 2, wide_factor = 6, unmeasured_factor = 4;
+};
+
+/// returns the range factor for feature scale `feature_scale` (in l; 0: not measured).
+double feature_adapted_range_factor(double feature_scale);
+
 /// The parameters of the enhancement: the one place of their defaults and meaning. The prominent filter's
 /// and the flow's were chosen with the synthetic sweep of benchmark/RESULTS-enhance.md (noise 0.3 l, plain
 /// and eroded reliefs); the choice of step 1 and of no flow with the four real denoising pairs and the
@@ -115,14 +131,16 @@ struct Enhance_settings {
   /// normals of neighbouring faces typically differ (the square root of the median over the faces of the
   /// mean squared difference to the faces around them). That is small on flat parts and creases, larger
   /// on organic detail, and it shrinks as the iterations remove the noise. Against the fixed 0.35 of
-  /// before, it lowered the normal error on all four real denoising pairs (Julius 6.30 to 6.24 degrees,
-  /// Nicolò 6.47 to 6.27, Fandisk 2.47 to 2.23, Block 3.32 to 3.19) and won 26 instead of 24 of the 33
-  /// noisy validation cases of the tuning seed (benchmark/RESULTS-enhance.md, "The range sigma from the
-  /// scan").
+  /// before, at a factor of 4, it lowered the normal error on all four real denoising pairs (Julius 6.30
+  /// to 6.24 degrees, Nicolò 6.47 to 6.27, Fandisk 2.47 to 2.23, Block 3.32 to 3.19) and won 26 instead of 24
+  /// of the 33 noisy validation cases of the tuning seed (benchmark/RESULTS-enhance.md, "The range sigma from
+  /// the scan").
   double normal_range_sigma = 0;
-  /// with automatic `normal_range_sigma`: the multiple of the typical difference. 3 wins more validation
-  /// cases (29 of 33) and costs Julius 0.4 degrees; 4 is the largest that betters every real pair.
-  double normal_range_factor = 4;
+  /// with automatic `normal_range_sigma`: the multiple of the typical difference; 0 (the default):
+  /// automatic, from the scan's feature scale (`feature_adapted_range_factor`). A fixed 4 was the largest
+  /// multiple that bettered every real denoising pair against the fixed 0.35 of before; narrow ridges want
+  /// 2, the busts 5-6 (benchmark/RESULTS-enhance.md, "The range factor from the feature scale").
+  double normal_range_factor = 0;
   /// with `filter_kind = normals`: the spatial sigma along the feature curves over the one across them,
   /// where the field's beta says there is a feature (1: isotropic, the field is not needed). 3 lowers the
   /// normal error on the four real denoising pairs by 0.1-0.2 degrees on the busts and raises it by at most
@@ -192,6 +210,9 @@ struct Bilateral_filter_result {
   bool is_one_ring = false;             ///< over the 1-ring (the paper's N(p)), not the 2 sigma_c ball
   /// with the normal filter: the range sigma of its first and its last iteration (equal when fixed)
   double first_range_sigma = 0, last_range_sigma = 0;
+  /// with the normal filter's automatic range sigma: the multiple of the typical difference it used (the
+  /// given one, or the feature scale's)
+  double range_factor = 0;
 };
 
 /// Why the inverse-curvature flow stopped.
