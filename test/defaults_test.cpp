@@ -108,8 +108,6 @@ std::map<std::string, Code_default> code_defaults() {
       {"Feature_adapted_range_factor::narrow_factor",
        of(prominent::Feature_adapted_range_factor::narrow_factor)},
       {"Feature_adapted_range_factor::wide_factor", of(prominent::Feature_adapted_range_factor::wide_factor)},
-      {"Feature_adapted_range_factor::unmeasured_factor",
-       of(prominent::Feature_adapted_range_factor::unmeasured_factor)},
       {"Enhance_settings::normal_along_factor", of(enhance.normal_along_factor)},
       {"Enhance_settings::normal_unguided_spread_factor", of(enhance.normal_unguided_spread_factor)},
       {"Enhance_settings::normal_discrepancy", of(enhance.normal_discrepancy)},
@@ -175,11 +173,11 @@ TEST(Defaults, ReadmeStatesTheCodeDefaults) {
                enhance.normal_along_factor),
         std::string("range sigma `--normal-range`, default `auto`: each iteration `--normal-range-factor` "
                     "times"),
-        phrase("`--normal-range-factor` defaults to `auto`: from the scan's feature scale (printed), %g for "
-               "features narrower than %g l, rising linearly to %g for features wider than %g l, %g when the "
-               "feature scale is not measured",
-               F::narrow_factor, F::narrow_feature_scale, F::wide_factor, F::wide_feature_scale,
-               F::unmeasured_factor),
+        phrase(
+            "`--normal-range-factor` defaults to `auto`: from the scan's feature scale (printed), %g for "
+            "features narrower than %g l, rising linearly to %g for features wider than %g l and where the "
+            "feature scale is not measured",
+            F::narrow_factor, F::narrow_feature_scale, F::wide_factor, F::wide_feature_scale),
         phrase("`--vertex-iterations` times (default %d)", enhance.vertex_iterations)})
     EXPECT_NE(readme.find(stated), std::string::npos) << "README: " << stated;
 

@@ -403,7 +403,7 @@ TEST(NormalFilter, TheAutomaticRangeSigmaFollowsTheScan) {
 
 TEST(NormalFilter, TheRangeFactorFollowsTheFeatureScale) {
   using F = prominent::Feature_adapted_range_factor;
-  EXPECT_EQ(prominent::feature_adapted_range_factor(0), F::unmeasured_factor);  // not measured
+  EXPECT_EQ(prominent::feature_adapted_range_factor(0), F::wide_factor);  // not measured
   EXPECT_EQ(prominent::feature_adapted_range_factor(1.0), F::narrow_factor);
   EXPECT_EQ(prominent::feature_adapted_range_factor(F::wide_feature_scale + 5), F::wide_factor);
   EXPECT_DOUBLE_EQ(
@@ -412,7 +412,7 @@ TEST(NormalFilter, TheRangeFactorFollowsTheFeatureScale) {
   // at 0.3 l of noise: narrow ridges (crest radius 0.3 l) read a small feature scale and get a narrow range
   // weight, which keeps them (the fixed factor of 4 of before averaged them away in the first iterations:
   // 9.45 against 6.70 degrees on the validation set's 20 000-vertex case); broad rounded steps read a large
-  // one and get a wide weight
+  // one and keep the wide weight of before
   const auto run = [](const std::string& family, std::size_t vertices, double factor, double& error) {
     const auto relief = prominent::synthetic::generate_relief(
         prominent::synthetic::validation_family(family, vertices, 0.3, 1));
@@ -431,7 +431,7 @@ TEST(NormalFilter, TheRangeFactorFollowsTheFeatureScale) {
   EXPECT_EQ(ridges.bilateral.range_factor,
             prominent::feature_adapted_range_factor(ridges.scan.feature_scale));
   EXPECT_LT(ridges.bilateral.range_factor, 3.);
-  EXPECT_GT(wide.bilateral.range_factor, 4.);
+  EXPECT_GT(wide.bilateral.range_factor, 3.5);
   EXPECT_LT(ridges_error, 0.9 * ridges_fixed_error) << ridges_error << " against " << ridges_fixed_error;
   // a given factor is used as given, and the feature scale is then not measured
   EXPECT_EQ(ridges_fixed.bilateral.range_factor, 4.);

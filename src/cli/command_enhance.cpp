@@ -378,8 +378,8 @@ Command add_enhance_command(CLI::App& app) {
         command
             .add_option("--normal-range-factor", options.normal_range_factor,
                         "with --normal-range auto: the multiple of the typical difference (0.5 to 20), or "
-                        "auto: from the scan's feature scale, 2 for features narrower than 1.75 l to 6 for "
-                        "features wider than 3.5 l (4 when the feature scale is not measured)")
+                        "auto: from the scan's feature scale, 2 for features narrower than 1.75 l to 4 for "
+                        "features wider than 3 l or when the feature scale is not measured")
             ->capture_default_str();
         add_number_option(command, "--normal-along", settings.normal_along_factor,
                           "with --filter normals: how much wider the spatial Gaussian is along the feature "

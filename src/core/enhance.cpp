@@ -195,7 +195,7 @@ namespace prominent {
 
 double feature_adapted_range_factor(double feature_scale) {
   using F = Feature_adapted_range_factor;
-  if (!(feature_scale > 0)) return F::unmeasured_factor;
+  if (!(feature_scale > 0)) return F::wide_factor;
   const double t = std::clamp(
       (feature_scale - F::narrow_feature_scale) / (F::wide_feature_scale - F::narrow_feature_scale), 0.0,
       1.0);

@@ -804,7 +804,7 @@ and ``normal_iterations`` take ``"auto"``
 (``bilateral_iterations``: 4, or 0 on a scan whose estimated noise is below 0.05 l), and so does
 ``tangential_iterations`` (the relaxation before the filter: 1, or 0 below 0.05 l). ``normal_range="auto"``:
 each iteration ``normal_range_factor`` times how much the guidance normals of neighbouring faces typically
-differ, as ``--normal-range auto``; ``normal_range_factor="auto"``: from the scan's feature scale, 2 to 6, as
+differ, as ``--normal-range auto``; ``normal_range_factor="auto"``: from the scan's feature scale, 2 to 4, as
 ``--normal-range-factor auto``.)doc";
 constexpr const char* color_doc =
     R"doc(color(vertices, triangles, *, method="prominent", lambda_=0.0, transfer="arctan",

@@ -59,13 +59,15 @@ constexpr int automatic_normal_iteration_limit = 64;
 /// (`Scan_estimates::feature_scale`; doc/method.md §13, "The range factor"): the narrower the relief's
 /// features, the larger the true normal differences between neighbouring faces that the range weight must not
 /// average, so the smaller the multiple of their typical difference. From `narrow_feature_scale` l down the
-/// factor is `narrow_factor`, from `wide_feature_scale` l up `wide_factor`, linear between; a scan whose
-/// feature scale is not measured (as a noisy CAD model, whose base curvature keeps one sign) gets
-/// `unmeasured_factor`. Chosen on the validation set's tuning seed 1 and the four real denoising pairs,
+/// factor is `narrow_factor`, from `wide_feature_scale` l up, and where the feature scale is not measured (as
+/// on a noisy CAD model, whose base curvature keeps one sign), it is `wide_factor`, the fixed factor of
+/// before; linear between. It never widens the range beyond that: the busts gain from 6 (Julius 6.24 to 5.94
+/// degrees) but a lightly noisy CAD model, whose large faces read a feature scale of 12 l, loses (Fandisk at
+/// 0.2 l: 1.74 to 2.00). Chosen on the validation set's tuning seed 1 and the four real denoising pairs,
 /// reported on seed 101 (benchmark/RESULTS-enhance.md, "The range factor from the feature scale").
 struct Feature_adapted_range_factor {
-  static constexpr double narrow_feature_scale = 1.75, wide_feature_scale = 3.5;
-  static constexpr double narrow_factor = 2, wide_factor = 6, unmeasured_factor = 4;
+  static constexpr double narrow_feature_scale = 1.75, wide_feature_scale = 3;
+  static constexpr double narrow_factor = 2, wide_factor = 4;
 };
 
 /// returns the range factor for feature scale `feature_scale` (in l; 0: not measured).
@@ -137,9 +139,9 @@ struct Enhance_settings {
   /// the scan").
   double normal_range_sigma = 0;
   /// with automatic `normal_range_sigma`: the multiple of the typical difference; 0 (the default):
-  /// automatic, from the scan's feature scale (`feature_adapted_range_factor`). A fixed 4 was the largest
-  /// multiple that bettered every real denoising pair against the fixed 0.35 of before; narrow ridges want
-  /// 2, the busts 5-6 (benchmark/RESULTS-enhance.md, "The range factor from the feature scale").
+  /// automatic, from the scan's feature scale (`feature_adapted_range_factor`): 2 on narrow ridges, up to
+  /// the fixed 4 of before, the largest multiple that bettered every real denoising pair against the fixed
+  /// range sigma 0.35 (benchmark/RESULTS-enhance.md, "The range factor from the feature scale").
   double normal_range_factor = 0;
   /// with `filter_kind = normals`: the spatial sigma along the feature curves over the one across them,
   /// where the field's beta says there is a feature (1: isotropic, the field is not needed). 3 lowers the

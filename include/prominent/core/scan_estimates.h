@@ -4,7 +4,8 @@
 
 // What a scan tells about itself before anything is computed on it: its noise level, measured robustly
 // from local fits, and the width of its relief's features, both in units of its median edge length l. The
-// enhancement and the coloring derive the scales the user did not set from the noise.
+// enhancement and the coloring derive the scales the user did not set from the noise; the enhancement its
+// normal filter's range factor from the feature scale.
 
 #include <prominent/core/array_mesh.h>
 
