@@ -73,26 +73,15 @@ int parse_iterations(const std::string& text, const std::string& option,
   return value;
 }
 
-/// returns the range sigma of --normal-range: 0 for "auto", else a number from 0.01 to 2; throws
-/// `Usage_error`.
-double parse_range_sigma(const std::string& text) {
-  if (text == "auto") return 0;
+/// returns the number `given` for `option` ("auto": 0), which must lie in [low, high]; throws `Usage_error`.
+double parse_automatic_or_number(const std::string& given, const std::string& option, double low,
+                                 double high) {
+  if (given == "auto") return 0;
   char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !(value >= 0.01 && value <= 2))
-    throw Usage_error("invalid --normal-range '" + text + "': expected auto or a number from 0.01 to 2");
-  return value;
-}
-
-/// returns the range factor of --normal-range-factor: 0 for "auto", else a number from 0.5 to 20; throws
-/// `Usage_error`.
-double parse_range_factor(const std::string& text) {
-  if (text == "auto") return 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !(value >= 0.5 && value <= 20))
-    throw Usage_error("invalid --normal-range-factor '" + text +
-                      "': expected auto or a number from 0.5 to 20");
+  const double value = std::strtod(given.c_str(), &end);
+  if (given.empty() || end != given.c_str() + given.size() || !(value >= low && value <= high))
+    throw Usage_error("invalid " + option + " '" + given + "': expected auto or a number from " + text(low) +
+                      " to " + text(high));
   return value;
 }
 
@@ -248,8 +237,9 @@ void run_enhance(const Enhance_options& options) {
   if (!options.normal_scale.empty()) settings.normal_scale = parse_length(options.normal_scale);
   settings.flow_iterations = parse_iterations(options.flow_iterations, "--flow-iterations");
   settings.normal_iterations = parse_iterations(options.normal_iterations, "--normal-iterations");
-  settings.normal_range_sigma = parse_range_sigma(options.normal_range);
-  settings.normal_range_factor = parse_range_factor(options.normal_range_factor);
+  settings.normal_range_sigma = parse_automatic_or_number(options.normal_range, "--normal-range", 0.01, 2);
+  settings.normal_range_factor =
+      parse_automatic_or_number(options.normal_range_factor, "--normal-range-factor", 0.5, 20);
   settings.bilateral_iterations =
       parse_iterations(options.bilateral_iterations, "--bilateral-iterations", 1000);
   settings.tangential_iterations =

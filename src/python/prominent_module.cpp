@@ -115,6 +115,13 @@ T number_in(T value, const char* option, double low, double high) {
   return value;
 }
 
+/// returns `value` as the CLI's messages print it ("0.01", "20").
+std::string number_text(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
 /// returns the value of `names` called `name`, raising ValueError naming `option` otherwise.
 template <typename Value>
 Value choice_of(const std::map<std::string, Value>& names, const std::string& name, const char* option) {
@@ -476,24 +483,20 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
   settings.normal_discrepancy = number_in(option(options, "normal_discrepancy", settings.normal_discrepancy),
                                           "normal_discrepancy", 0.1, 10);
   length("normal_scale", settings.normal_scale);
-  if (options.contains("normal_range") && !options["normal_range"].is_none()) {
-    const py::handle value = options["normal_range"];
+  // "auto" (0) or a number in [low, high]
+  const auto automatic_or_number = [&](const char* name, double& target, double low, double high) {
+    if (!options.contains(name) || options[name].is_none()) return;
+    const py::handle value = options[name];
     if (py::isinstance<py::str>(value) && value.cast<std::string>() == "auto")
-      settings.normal_range_sigma = 0;
+      target = 0;
     else if (py::isinstance<py::str>(value))
-      throw py::value_error("normal_range: expected \"auto\" or a number from 0.01 to 2");
+      throw py::value_error(std::string(name) + ": expected \"auto\" or a number from " + number_text(low) +
+                            " to " + number_text(high));
     else
-      settings.normal_range_sigma = number_in(value.cast<double>(), "normal_range", 0.01, 2);
-  }
-  if (options.contains("normal_range_factor") && !options["normal_range_factor"].is_none()) {
-    const py::handle value = options["normal_range_factor"];
-    if (py::isinstance<py::str>(value) && value.cast<std::string>() == "auto")
-      settings.normal_range_factor = 0;
-    else if (py::isinstance<py::str>(value))
-      throw py::value_error("normal_range_factor: expected \"auto\" or a number from 0.5 to 20");
-    else
-      settings.normal_range_factor = number_in(value.cast<double>(), "normal_range_factor", 0.5, 20);
-  }
+      target = number_in(value.cast<double>(), name, low, high);
+  };
+  automatic_or_number("normal_range", settings.normal_range_sigma, 0.01, 2);
+  automatic_or_number("normal_range_factor", settings.normal_range_factor, 0.5, 20);
   settings.normal_along_factor =
       number_in(option(options, "normal_along", settings.normal_along_factor), "normal_along", 1, 10);
   settings.vertex_iterations = number_in(option(options, "vertex_iterations", settings.vertex_iterations),
