@@ -204,7 +204,6 @@ TEST(Defaults, SettingsCommentsStateTheCodeDefaults) {
 
   const std::string enhancement = as_prose(read_source_file("include/prominent/core/enhancement.h"));
   const prominent::Enhance_settings enhance;
-  using F = prominent::Feature_adapted_range_factor;
   for (const std::string& stated :
        {phrase("%g l and %d iterations", enhance.filter_scale.value,
                prominent::automatic_bilateral_iterations),
