@@ -591,9 +591,9 @@ TEST(CliEnhance, WritesTheMeshWithItsVerticesAndFacesInEveryFormat) {
         std::regex_search(run.err, std::regex("feature scale (\\(estimated\\): [0-9.]+ l|: not measured)")))
         << run.err;
     for (const std::string expected :
-         {"step 2: flow off (--steps bilateral,flow", "field (computed once", "field solve: converged",
-          "noise (estimated from ", "normal filter: ", "safety check: ", "largest move of a vertex",
-          "timings: read", "wrote"})
+         {"step 0: outliers: ", "step 2: flow off (--steps bilateral,flow", "field (computed once",
+          "field solve: converged", "noise (estimated from ",
+          "normal filter: ", "safety check: ", "largest move of a vertex", "timings: read", "wrote"})
       EXPECT_NE(run.err.find(expected), std::string::npos) << expected << " in\n" << run.err;
     if (extension == ".ply") {  // the paper's two steps, asked for
       const Cli_run paper = directory.run("enhance " + quote(input) + " -o " + quote(output) +

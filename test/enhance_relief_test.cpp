@@ -668,6 +668,39 @@ TEST(EnhanceRelief, FewerVerticesStayBehindUnderStrongNoiseAlongTheSurface) {
   EXPECT_EQ(created, 0u);
 }
 
+TEST(EnhanceRelief, SparseOutliersAreMovedOntoTheSurfaceBeforeTheFilter) {
+  // 0.2 % of the vertices 2-4 l off a relief with 0.15 l of noise (the validation set's plane_outliers):
+  // the outlier step finds about as many and moves them onto the quadric through their 2-ring, which brings
+  // the filtered result closer to the truth (here 3.39 against 3.74 degrees; at 20 000 vertices 2.79
+  // against 3.25); a crease or a corner with the same noise has none
+  const auto relief = prominent::synthetic::generate_relief(
+      prominent::synthetic::validation_family("plane_outliers", 8000, 0.15, 1));
+  const auto outliers = std::count(relief.is_outlier.begin(), relief.is_outlier.end(), 1);
+  ASSERT_GT(outliers, 8);
+  Mesh with = relief_mesh(relief, relief.input_positions), without = with;
+  const auto result = prominent::enhance_relief(with, np::number_of_threads(2));
+  const auto off = prominent::enhance_relief(without, np::number_of_threads(2).outlier_threshold(0));
+  EXPECT_GE(double(result.number_of_outliers), 0.7 * double(outliers));
+  EXPECT_LE(double(result.number_of_outliers), 1.3 * double(outliers));
+  EXPECT_EQ(off.number_of_outliers, 0u);
+  const double error = mean_normal_error(with, relief.clean_positions),
+               error_without = mean_normal_error(without, relief.clean_positions);
+  EXPECT_LT(error, 0.95 * error_without) << error << " against " << error_without << " degrees";
+  // a crease is not an outlier: its vertices lie off their quadrics together
+  for (const auto& height : std::vector<std::function<double(double, double)>>{
+           [](double x, double) { return -std::abs(x); },
+           [](double x, double y) { return -std::abs(x) - std::abs(y); }}) {
+    Mesh roof = height_field(height, 50);
+    std::mt19937 random(5);
+    std::normal_distribution<double> noise(0, 0.15 * 2.0 / 50);
+    for (Vertex v : roof.vertices()) {
+      const Vector3d p = to_eigen(roof.point(v));
+      roof.point(v) = Point(p.x(), p.y(), p.z() + noise(random));
+    }
+    EXPECT_EQ(prominent::enhance_relief(roof, np::number_of_threads(2)).number_of_outliers, 0u);
+  }
+}
+
 TEST(EnhanceRelief, SafetyCheckHoldsBackMovesThatWouldFlipFaces) {
   // a flow with a huge step along a tilted base normal (vertical moves could not fold a height field) folds
   // the eroded step over itself unless the safety check holds it back

@@ -75,6 +75,7 @@ def enhance(
     normal_range_factor: Union[float, Literal["auto"]] = ...,
     normal_along: float = ...,
     vertex_iterations: int = ...,
+    outlier_threshold: float = ...,
     flow_on_features: bool = ...,
     pre_smoothing: int = ...,
     flow_step: Length = ...,

@@ -110,6 +110,13 @@ void print_parameters(const Messages& messages, const Enhance_settings& settings
   line.precision(6);
   line << "median edge length l = " << l;
   messages.print(line.str());
+  if (settings.outlier_threshold > 0 && settings.bilateral_iterations != 0)
+    messages.print(text("step 0: outliers: ", result.number_of_outliers, " vertices more than ",
+                        settings.outlier_threshold,
+                        " x the estimated noise off the quadric through their 2-ring moved onto it",
+                        result.scan.noise < Noise_adapted_scales::quiet_noise ? " (none looked for: the "
+                                                                                "noise is below 0.05 l)"
+                                                                              : ""));
   if (result.tangential_iterations > 0)
     messages.print(text("step 0: tangential relaxation, ", result.tangential_iterations, " iteration",
                         result.tangential_iterations == 1 ? "" : "s",
@@ -349,6 +356,11 @@ Command add_enhance_command(CLI::App& app) {
                             std::to_string(automatic_tangential_iterations) +
                             ", none on a scan whose estimated noise is below 0.05 l")
             ->capture_default_str();
+        add_number_option(command, "--outlier-threshold", settings.outlier_threshold,
+                          "before step 1, on a scan with measurable noise: a vertex this many estimated "
+                          "noise deviations off the quadric through its 2-ring (itself left out), which "
+                          "the quadric fits, is an outlier moved onto it; 0: none",
+                          0.0, 1000.0);
         command.add_flag("--flow-on-features", settings.is_flow_on_features_only,
                          "the flow moves only the vertices the field finds on a feature (beta > 1/2)");
         add_number_option(

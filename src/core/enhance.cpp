@@ -2,6 +2,7 @@
 #include <prominent/core/enhancement.h>
 
 #include "core/normal_filter.h"
+#include "core/outliers.h"
 #include "core/relief_enhancer.h"
 
 #include <prominent/core/prominent_field.h>
@@ -82,9 +83,11 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
   const bool is_range_factor_automatic = is_normal_filter && settings.bilateral_iterations != 0 &&
                                          !(settings.normal_range_sigma > 0) &&
                                          !(settings.normal_range_factor > 0);
+  const bool is_outlier_step = settings.outlier_threshold > 0 && settings.bilateral_iterations != 0;
   if ((settings.tangential_iterations == automatic_iterations && settings.bilateral_iterations != 0) ||
       settings.bilateral_iterations == automatic_iterations ||
-      (is_normal_filter && settings.normal_iterations == automatic_iterations) || is_range_factor_automatic) {
+      (is_normal_filter && settings.normal_iterations == automatic_iterations) || is_range_factor_automatic ||
+      is_outlier_step) {
     Scan_estimate_settings scan_settings;
     scan_settings.threads = settings.threads;
     scan_settings.is_feature_scale_wanted = is_range_factor_automatic;
@@ -94,6 +97,16 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
 
   internal::Relief_enhancer enhancer(mesh, is_constrained, settings.threads, settings.do_safety_check, l);
   start = Clock::now();
+  // sparse outliers onto the surface through their 2-ring, before anything averages them in
+  if (is_outlier_step && !is_quiet) {
+    internal::Outlier_parameters outliers;
+    outliers.noise = result.scan.noise * l;
+    outliers.threshold = settings.outlier_threshold;
+    outliers.threads = settings.threads;
+    std::vector<Eigen::Vector3d> moved =
+        internal::outlier_positions(mesh, outliers, is_constrained, result.number_of_outliers);
+    if (result.number_of_outliers > 0) enhancer.move_to(std::move(moved));
+  }
   result.tangential_iterations = settings.tangential_iterations;
   if (result.tangential_iterations == automatic_iterations)
     result.tangential_iterations =

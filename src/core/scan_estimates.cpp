@@ -5,9 +5,9 @@
 
 #include "core/neighborhood.h"
 #include "core/parallel.h"
+#include "core/quadric_fit.h"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
@@ -21,47 +21,6 @@ namespace {
 
 using internal::parallel_for_each_index;
 using internal::Thread_local;
-
-/// the fewest points of a 2-ring fitted (a quadric has 6 coefficients).
-constexpr std::size_t minimal_points = 10;
-
-/// returns the residual standard deviation of the least-squares quadric height fit to `points` in the
-/// frame of their principal axes, or NaN when there are too few points.
-double quadric_residual(const std::vector<Eigen::Vector3d>& points) {
-  const std::size_t n = points.size();
-  if (n < minimal_points) return std::numeric_limits<double>::quiet_NaN();
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points) mean += p;
-  mean /= double(n);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) covariance += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-  const Eigen::Matrix3d axes = eigen.eigenvectors();  // columns by increasing eigenvalue: normal first
-  Eigen::Matrix<double, 6, 6> normal_matrix = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> right = Eigen::Matrix<double, 6, 1>::Zero();
-  std::vector<Eigen::Matrix<double, 6, 1>> rows(n);
-  std::vector<double> heights(n);
-  double scale = 0;
-  for (const auto& p : points) scale = std::max(scale, (p - mean).norm());
-  if (!(scale > 0)) return std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3d q = axes.transpose() * (points[k] - mean) / scale;
-    const double x = q.y(), y = q.z();
-    rows[k] << 1, x, y, x * x, x * y, y * y;
-    heights[k] = q.x();
-    normal_matrix += rows[k] * rows[k].transpose();
-    right += rows[k] * heights[k];
-  }
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(normal_matrix);
-  if (solver.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
-  const Eigen::Matrix<double, 6, 1> coefficients = solver.solve(right);
-  double sum = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double r = heights[k] - rows[k].dot(coefficients);
-    sum += r * r;
-  }
-  return std::sqrt(sum / double(n - 6)) * scale;
-}
 
 /// returns the `q`-quantile of `values` (reordered).
 double quantile(std::vector<double>& values, double q) {
@@ -207,7 +166,7 @@ Scan_estimates estimate_scan(const Array_mesh& mesh, const Scan_estimate_setting
     std::vector<Eigen::Vector3d>& local = points.local();
     local.clear();
     for (Index j : ring) local.push_back(mesh.points[j]);
-    residuals[s] = quadric_residual(local);
+    residuals[s] = internal::fit_height_quadric(local).residual;
   });
   residuals.erase(
       std::remove_if(residuals.begin(), residuals.end(), [](double r) { return !std::isfinite(r); }),

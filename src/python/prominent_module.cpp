@@ -450,10 +450,26 @@ py::dict field(const Float_array& vertices, const Index_array& triangles, int th
 py::array_t<double> enhance(const Float_array& vertices, const Index_array& triangles, int threads,
                             const py::kwargs& options) {
   check_keywords(options,
-                 {"sigma_c", "bilateral_iterations", "inflation", "flow_iterations", "steps", "filter",
-                  "normal_iterations", "normal_discrepancy", "normal_scale", "normal_range",
-                  "normal_range_factor", "normal_along", "vertex_iterations", "flow_on_features",
-                  "pre_smoothing", "flow_step", "flow_cap", "height_radius", "tangential_iterations"},
+                 {"sigma_c",
+                  "bilateral_iterations",
+                  "inflation",
+                  "flow_iterations",
+                  "steps",
+                  "filter",
+                  "normal_iterations",
+                  "normal_discrepancy",
+                  "normal_scale",
+                  "normal_range",
+                  "normal_range_factor",
+                  "normal_along",
+                  "vertex_iterations",
+                  "flow_on_features",
+                  "pre_smoothing",
+                  "flow_step",
+                  "flow_cap",
+                  "height_radius",
+                  "tangential_iterations",
+                  "outlier_threshold"},
                  true, "enhance");
   Enhance_settings settings;
   settings.threads = number_in(threads, "threads", 0, 4096);
@@ -499,6 +515,8 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
   automatic_or_number("normal_range_factor", settings.normal_range_factor, 0.5, 20);
   settings.normal_along_factor =
       number_in(option(options, "normal_along", settings.normal_along_factor), "normal_along", 1, 10);
+  settings.outlier_threshold = number_in(option(options, "outlier_threshold", settings.outlier_threshold),
+                                         "outlier_threshold", 0, 1000);
   settings.vertex_iterations = number_in(option(options, "vertex_iterations", settings.vertex_iterations),
                                          "vertex_iterations", 0, 1000);
   settings.is_flow_on_features_only = option(options, "flow_on_features", settings.is_flow_on_features_only);
@@ -796,7 +814,7 @@ constexpr const char* enhance_doc =
     R"doc(enhance(vertices, triangles, *, sigma_c="1.75l", bilateral_iterations="auto", inflation=1.0,
         flow_iterations=5, steps="bilateral", filter="normals", normal_iterations="auto",
         normal_discrepancy=1.0, normal_scale="0.6l", normal_range="auto", normal_range_factor="auto", normal_along=3.0,
-        vertex_iterations=10, flow_on_features=False, pre_smoothing=1, flow_step="0.08l",
+        vertex_iterations=10, outlier_threshold=6.0, flow_on_features=False, pre_smoothing=1, flow_step="0.08l",
         flow_cap="0.1l", height_radius="3l", threads=0, **field_options)
 
 Relief enhancement (``prominent enhance``): returns the enhanced vertices, float64 (n, 3), same order;

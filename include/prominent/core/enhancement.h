@@ -99,6 +99,14 @@ struct Enhance_settings {
   /// benchmark/RESULTS-enhance.md, "Clean scans"). The prominent and Fleishman filters; the normal filter
   /// has `normal_iterations`.
   int bilateral_iterations = automatic_iterations;
+  /// the outlier step before step 1 (doc/method.md §8, "Outliers"): a vertex more than this many
+  /// estimated noise deviations (`Scan_estimates::noise`) off the quadric through its 2-ring, itself left
+  /// out, where that quadric fits the 2-ring within 2 deviations, is moved onto the quadric (through the
+  /// safety check); 0: no outlier step. It runs with step 1, on a scan with measurable noise (as the
+  /// filter). A crease or a corner is not an outlier: the quadric does not fit its 2-ring. At 6 it moves
+  /// none of the four real denoising pairs' vertices and takes the validation set's sparse outliers at
+  /// 0.15 l from 3.25 to 2.7 degrees (benchmark/RESULTS-enhance.md, "Outliers").
+  double outlier_threshold = 6;
   /// iterations of a tangential relaxation before step 1: each interior vertex moved half-way to its
   /// 1-ring's centroid in its tangent plane, which unfolds faces folded by noise along the surface without
   /// moving the surface to first order; 0: none. `automatic_iterations`: `automatic_tangential_iterations`
@@ -250,6 +258,7 @@ struct Enhancement_result {
   Curvature_flow_result flow;
   std::size_t number_of_vertices = 0;
   std::size_t number_of_held_back = 0;  ///< vertices held back by the safety check in either step
+  std::size_t number_of_outliers = 0;   ///< vertices the outlier step moved onto their 2-ring's quadric
   double largest_move = 0;              ///< largest distance of a vertex from its input position
   double median_edge_length = 0;        ///< l
   double field_seconds = 0, bilateral_seconds = 0, flow_seconds = 0;  ///< wall time of each stage
