@@ -91,6 +91,19 @@ Mesh height_field(const std::function<double(double, double)>& height, int n, un
       [&](double u, double v) { return Vector3d(u, v, height(u, v)); }, -1, 1, -1, 1, n, 0.2, seed));
 }
 
+/// `height_field(height, n)` with Gaussian noise of `noise` grid spacings along z.
+Mesh noisy_height_field(const std::function<double(double, double)>& height, int n, double noise,
+                        unsigned seed) {
+  Mesh mesh = height_field(height, n);
+  std::mt19937 random(seed);
+  std::normal_distribution<double> deviate(0, noise * 2.0 / n);
+  for (Vertex v : mesh.vertices()) {
+    const Point p = mesh.point(v);
+    mesh.point(v) = Point(p.x(), p.y(), p.z() + deviate(random));
+  }
+  return mesh;
+}
+
 /// a vertex map returning the same value (a vector, a number) for every vertex.
 template <class Value>
 struct Constant_map {
@@ -377,14 +390,7 @@ TEST(NormalFilter, TheAutomaticRangeSigmaFollowsTheScan) {
   // guidance normals of neighbouring faces differ more among the bumps, so the automatic range sigma is
   // wider there; it shrinks as the iterations remove the noise; a given sigma is used as given
   const auto noisy = [](const std::function<double(double, double)>& height) {
-    Mesh mesh = height_field(height, 50);
-    std::mt19937 random(3);
-    std::normal_distribution<double> noise(0, 0.25 * 2.0 / 50);
-    for (Vertex v : mesh.vertices()) {
-      const Vector3d p = to_eigen(mesh.point(v));
-      mesh.point(v) = Point(p.x(), p.y(), p.z() + noise(random));
-    }
-    return mesh;
+    return noisy_height_field(height, 50, 0.25, 3);
   };
   const auto roof = [](double x, double) { return -std::abs(x); };
   const auto bumps = [](double x, double y) { return 0.06 * std::sin(9 * x) * std::cos(11 * y); };
@@ -690,13 +696,7 @@ TEST(EnhanceRelief, SparseOutliersAreMovedOntoTheSurfaceBeforeTheFilter) {
   for (const auto& height : std::vector<std::function<double(double, double)>>{
            [](double x, double) { return -std::abs(x); },
            [](double x, double y) { return -std::abs(x) - std::abs(y); }}) {
-    Mesh roof = height_field(height, 50);
-    std::mt19937 random(5);
-    std::normal_distribution<double> noise(0, 0.15 * 2.0 / 50);
-    for (Vertex v : roof.vertices()) {
-      const Vector3d p = to_eigen(roof.point(v));
-      roof.point(v) = Point(p.x(), p.y(), p.z() + noise(random));
-    }
+    Mesh roof = noisy_height_field(height, 50, 0.15, 5);
     EXPECT_EQ(prominent::enhance_relief(roof, np::number_of_threads(2)).number_of_outliers, 0u);
   }
 }
