@@ -39,13 +39,15 @@ std::vector<Eigen::Vector3d> outlier_positions(const Array_mesh& mesh, const Out
     const double offset = quadric.offset(mesh.points[i]) / parameters.noise;
     if (!(std::abs(offset) > parameters.threshold)) return;
     // an outlier stands alone: a neighbour off the quadric through its own 2-ring (without the candidate)
-    // to the same side by half as much marks a crease or a ridge, whose vertices lie off together
+    // to the same side by half as much marks a crease or a ridge, whose vertices lie off together (each
+    // quadric's normal axis has its own sign: the neighbour's offset is taken along the candidate's)
+    const Eigen::Vector3d away = std::copysign(1.0, offset) * quadric.axes.col(0);
     for (Index k = mesh.neighbor_offsets[i]; k < mesh.neighbor_offsets[i + 1]; ++k) {
       const Index j = mesh.neighbors[k];
       const Height_quadric other = quadric_without(j, i);
-      if (other.is_valid() && other.offset(mesh.points[j]) / parameters.noise * std::copysign(1.0, offset) >
-                                  0.5 * parameters.threshold)
-        return;
+      if (!other.is_valid()) continue;
+      const double along = other.offset(mesh.points[j]) * other.axes.col(0).dot(away) / parameters.noise;
+      if (along > 0.5 * parameters.threshold) return;
     }
     positions[i] = quadric.projected(mesh.points[i]);
     is_outlier[i] = 1;
