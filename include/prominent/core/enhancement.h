@@ -101,11 +101,12 @@ struct Enhance_settings {
   int bilateral_iterations = automatic_iterations;
   /// the outlier step before step 1 (doc/method.md §8, "Outliers"): a vertex more than this many
   /// estimated noise deviations (`Scan_estimates::noise`) off the quadric through its 2-ring, itself left
-  /// out, where that quadric fits the 2-ring within 2 deviations, is moved onto the quadric (through the
-  /// safety check); 0: no outlier step. It runs with step 1, on a scan with measurable noise (as the
-  /// filter). A crease or a corner is not an outlier: the quadric does not fit its 2-ring. At 6 it moves
+  /// out, where that quadric fits the 2-ring within 2 deviations and no neighbour lies half as far off its
+  /// own quadric to the same side, is moved onto the quadric (through the safety check); 0: no outlier
+  /// step. It runs with step 1, on a scan with measurable noise (as the filter). A crease or a corner is
+  /// not an outlier: its vertices lie off their quadrics together. At 6 it moves
   /// none of the four real denoising pairs' vertices and takes the validation set's sparse outliers at
-  /// 0.15 l from 3.25 to 2.7 degrees (benchmark/RESULTS-enhance.md, "Outliers").
+  /// 0.15 l from 3.25 to 2.8 degrees (benchmark/RESULTS-enhance.md, "Outliers").
   double outlier_threshold = 6;
   /// iterations of a tangential relaxation before step 1: each interior vertex moved half-way to its
   /// 1-ring's centroid in its tangent plane, which unfolds faces folded by noise along the surface without
