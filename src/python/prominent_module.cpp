@@ -826,7 +826,8 @@ and ``normal_iterations`` take ``"auto"``
 ``tangential_iterations`` (the relaxation before the filter: 1, or 0 below 0.05 l). ``normal_range="auto"``:
 each iteration ``normal_range_factor`` times how much the guidance normals of neighbouring faces typically
 differ, as ``--normal-range auto``; ``normal_range_factor="auto"``: from the scan's feature scale, 2 to 4, as
-``--normal-range-factor auto``.)doc";
+``--normal-range-factor auto``. ``outlier_threshold``: the outlier step before the filter, as
+``--outlier-threshold`` (6 estimated noise deviations; 0: none).)doc";
 constexpr const char* color_doc =
     R"doc(color(vertices, triangles, *, method="prominent", lambda_=0.0, transfer="arctan",
       colormap="grey", smooth_along=None, smooth_across=None, threads=0, **field_options)
