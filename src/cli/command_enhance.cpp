@@ -21,6 +21,16 @@ namespace prominent::cli {
 
 namespace {
 
+/// returns `iterations` as an option's text: "auto" for `automatic_iterations`.
+std::string iterations_text(int iterations) {
+  return iterations == automatic_iterations ? std::string("auto") : std::to_string(iterations);
+}
+
+/// returns `value` as an option's text: "auto" for 0 (automatic), as `parse_automatic_or_number` reads it.
+std::string automatic_or_number_text(double value) {
+  return value > 0 ? text(value) : std::string("auto");
+}
+
 struct Enhance_options {
   std::string input;
   std::string output;
@@ -28,17 +38,11 @@ struct Enhance_options {
   Enhance_settings settings;  ///< the library's defaults; lengths and names set from the text
   std::string filter_scale, flow_step, flow_step_cap, height_range_radius, normal_scale;
   std::string flow_iterations = std::to_string(default_flow_iterations);  ///< when --steps asks for it
-  std::string tangential_iterations = settings.tangential_iterations == automatic_iterations
-                                          ? std::string("auto")
-                                          : std::to_string(settings.tangential_iterations);
-  std::string bilateral_iterations = settings.bilateral_iterations == automatic_iterations
-                                         ? std::string("auto")
-                                         : std::to_string(settings.bilateral_iterations);
-  std::string normal_iterations = settings.normal_iterations == automatic_iterations
-                                      ? std::string("auto")
-                                      : std::to_string(settings.normal_iterations);
-  std::string normal_range = "auto";         ///< --normal-range: auto or a sigma
-  std::string normal_range_factor = "auto";  ///< --normal-range-factor: auto or a multiple
+  std::string tangential_iterations = iterations_text(settings.tangential_iterations);
+  std::string bilateral_iterations = iterations_text(settings.bilateral_iterations);
+  std::string normal_iterations = iterations_text(settings.normal_iterations);
+  std::string normal_range = automatic_or_number_text(settings.normal_range_sigma);  ///< --normal-range
+  std::string normal_range_factor = automatic_or_number_text(settings.normal_range_factor);
   std::string steps = "bilateral";  ///< the flow is off by default (`Enhance_settings::flow_iterations`)
   std::string filter;               ///< a key of `filter_names`
   std::string filter_neighborhood;  ///< a key of `neighborhood_names`

@@ -19,10 +19,11 @@ namespace prominent::internal {
 
 /// The parameters of `outlier_positions`.
 struct Outlier_parameters {
-  double noise = 0;       ///< the scan's noise (standard deviation along the normals), mesh units
-  double threshold = 6;   ///< an outlier lies more than this many `noise` off its 2-ring's quadric
-  double fit_factor = 2;  ///< ... the quadric fits the 2-ring within this many `noise`, and no neighbour lies
-                          ///< more than half `threshold` off its own quadric to the same side
+  double noise = 0;  ///< the scan's noise (standard deviation along the normals), mesh units
+  /// an outlier lies more than this many `noise` off its 2-ring's quadric, and no neighbour lies more than
+  /// half as many off its own to the same side
+  double threshold = 6;
+  double fit_factor = 2;  ///< ... and the quadric fits the 2-ring within this many `noise`
   int threads = 0;
 };
 
