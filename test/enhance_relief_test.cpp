@@ -4,6 +4,7 @@
 #include <prominent/enhance_relief.h>
 #include <prominent/internal/mesh_scale.h>
 
+#include "core/move_safety.h"
 #include "support/test_meshes.h"
 
 #include <synthetic/synthetic_relief.h>
@@ -655,10 +656,11 @@ TEST(EnhanceRelief, FewerVerticesStayBehindUnderStrongNoiseAlongTheSurface) {
   // noise along a plane as strong as along its normal (0.5 l each way) folds many faces over. The safety
   // check of the normal filter's move keeps the faces facing along the filtered normals (here the plane's),
   // not along the input's mollified normals, which the folded faces turn; a vertex it holds back tries a
-  // part of its move again once the others have moved. With the mollified normals and no second try (and
-  // the fixed range sigma of then, 0.35), 397 of the 3721 vertices stayed behind and the mean normal error
-  // was 8.96 degrees; with both, 332 and 6.55; at today's automatic range sigma 350 and 6.86, still
-  // without new self-intersections
+  // part of its move again once the others have moved; a move may create a defect where it removes as
+  // many. With the mollified normals, no second try and no trading (and the fixed range sigma of then,
+  // 0.35), 397 of the 3721 vertices stayed behind and the mean normal error was 8.96 degrees; with the
+  // first two, 332 and 6.55; at today's automatic range sigma 350 and 6.86; with the trading, 33 and 3.50,
+  // and no pair of faces intersects any more
   Mesh mesh = plane_with_noise_along_and_across(60, 0.5, 5);
   const auto intersecting_before = intersecting_pairs(mesh);
   const auto result = prominent::enhance_relief(mesh, np::number_of_threads(2));
@@ -667,11 +669,97 @@ TEST(EnhanceRelief, FewerVerticesStayBehindUnderStrongNoiseAlongTheSurface) {
     error += std::acos(
         std::clamp(face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); }).z(), -1., 1.));
   error *= 180 / M_PI / double(mesh.number_of_faces());
-  EXPECT_LT(error, 7.5);
-  EXPECT_LT(result.number_of_held_back, 370u);
-  std::size_t created = 0;
-  for (const auto& pair : intersecting_pairs(mesh)) created += intersecting_before.count(pair) == 0;
-  EXPECT_EQ(created, 0u);
+  EXPECT_LT(error, 4.5);
+  EXPECT_LT(result.number_of_held_back, 100u);
+  ASSERT_GT(intersecting_before.size(), 0u);
+  EXPECT_LT(intersecting_pairs(mesh).size(), intersecting_before.size() / 4);
+}
+
+/// the faces of `mesh` facing downwards (against +z), and its pairs of intersecting faces, at `points`.
+std::size_t tangle_count(Mesh mesh, const std::vector<Vector3d>& points) {
+  for (Vertex v : mesh.vertices()) {
+    const Vector3d& p = points[std::size_t(v)];
+    mesh.point(v) = Point(p.x(), p.y(), p.z());
+  }
+  std::size_t folded = 0;
+  for (auto f : mesh.faces())
+    folded += face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); }).z() < 0;
+  return folded + intersecting_pairs(mesh).size();
+}
+
+/// `mesh` as the core's array mesh (same vertex and face order).
+prominent::Array_mesh array_mesh(const Mesh& mesh) {
+  std::vector<std::array<prominent::Index, 3>> triangles;
+  for (auto f : mesh.faces()) {
+    std::array<prominent::Index, 3> t{};
+    int k = 0;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) t[k++] = prominent::Index(v);
+    triangles.push_back(t);
+  }
+  return prominent::make_array_mesh(positions(mesh), std::move(triangles));
+}
+
+TEST(MoveSafety, UntanglesATangledMeshAndNeverTanglesAnUntangledOne) {
+  // a plane that noise along and across it (0.5 l) has folded and made to intersect itself. One batch of
+  // moves of each interior vertex to its 1-ring's centroid leaves it far less tangled; random moves (0.6 l
+  // each way) are let through where they remove at least as many defects as they create, so the mesh
+  // ends less tangled although some pairs that did not intersect do now (here 948 defects, then 735, 99
+  // pairs new; the rule of earlier versions let no pair newly intersect). On the same plane with noise
+  // across it only, the same random moves fold no face and make no pair intersect
+  enum class Case { tangled_centroid, tangled_random, untangled_random };
+  for (const Case kind : {Case::tangled_centroid, Case::tangled_random, Case::untangled_random}) {
+    SCOPED_TRACE(int(kind));
+    const bool is_tangled = kind != Case::untangled_random;
+    const Mesh mesh = is_tangled ? plane_with_noise_along_and_across(30, 0.5, 3)
+                                 : noisy_height_field([](double, double) { return 0.; }, 30, 0.3, 3);
+    const double l = prominent::internal::median_edge_length(mesh, mesh.points());
+    const prominent::Array_mesh flat = array_mesh(mesh);
+    prominent::internal::Move_safety safety(flat, 2);
+    safety.set_surface_normals(std::vector<Vector3d>(flat.triangles.size(), Vector3d::UnitZ()));
+    std::vector<Vector3d> points = flat.points, proposed = points;
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> uniform(-0.6 * l, 0.6 * l);
+    for (Vertex v : mesh.vertices()) {
+      if (mesh.is_border(v)) continue;
+      const std::size_t i = std::size_t(v);
+      if (kind == Case::tangled_centroid) {
+        Vector3d centroid = Vector3d::Zero();
+        for (prominent::Index k = flat.neighbor_offsets[i]; k < flat.neighbor_offsets[i + 1]; ++k)
+          centroid += points[flat.neighbors[k]];
+        proposed[i] = centroid / double(flat.neighbor_offsets[i + 1] - flat.neighbor_offsets[i]);
+      } else {
+        proposed[i] += Vector3d(uniform(random), uniform(random), uniform(random));
+      }
+    }
+    const std::size_t before = tangle_count(mesh, points);
+    const auto pairs_before = intersecting_pairs(mesh);
+    std::vector<std::uint8_t> is_held(flat.size(), 0);
+    const std::size_t held = safety.apply(points, proposed, is_held);
+    const std::size_t after = tangle_count(mesh, points);
+    Mesh moved = mesh;
+    for (Vertex v : moved.vertices()) {
+      const Vector3d& p = points[std::size_t(v)];
+      moved.point(v) = Point(p.x(), p.y(), p.z());
+    }
+    std::size_t created = 0;
+    for (const auto& pair : intersecting_pairs(moved)) created += pairs_before.count(pair) == 0;
+    switch (kind) {
+      case Case::tangled_centroid:
+        ASSERT_GT(before, 100u);
+        EXPECT_LT(after, before / 2) << before;
+        break;
+      case Case::tangled_random:
+        EXPECT_GT(held, 0u);
+        EXPECT_LT(after, before);
+        EXPECT_GT(created, 0u);  // trades were made
+        break;
+      case Case::untangled_random:
+        EXPECT_GT(held, 0u);
+        EXPECT_EQ(before, 0u);
+        EXPECT_EQ(after, 0u);
+        break;
+    }
+  }
 }
 
 TEST(EnhanceRelief, SparseOutliersAreMovedOntoTheSurfaceBeforeTheFilter) {

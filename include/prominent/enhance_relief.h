@@ -87,8 +87,9 @@ Enhancement_inputs enhancement_inputs(const Mesh_copy<TriangleMesh>& copy, const
 /// its inflating passes (`inflation_factor(0)`: the paper's filter as published),
 /// `filter_kind(Bilateral_filter_kind::fleishman)` the filter of Fleishman et al. (2003), the same without
 /// the field term. Positions are written through the vertex point map; vertex order and connectivity never
-/// change. Moves that would flip a face or create a self-intersection (CGAL's exact predicates) are held back
-/// and counted. \tparam TriangleMesh a model of `FaceListGraph`; triangles only \param np accepts
+/// change. A move that would fold faces over or make faces intersect (CGAL's exact predicates), more than it
+/// unfolds and separates around its vertex, is held back and counted: on a mesh without folds or
+/// self-intersections, none is created. \tparam TriangleMesh a model of `FaceListGraph`; triangles only \param np accepts
 /// `vertex_point_map` (read and written), `geom_traits`, `filter_kind`, `filter_scale`,
 /// `filter_neighborhood`,
 ///        `inflation_factor`, `bilateral_iterations`, `flow_iterations`, `pre_smoothing_iterations`,

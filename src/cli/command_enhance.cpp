@@ -224,7 +224,7 @@ void print_summary(const Messages& messages, const Enhancement_result& result) {
                         flow.largest_move / l, " l, ", flow.number_of_held_back, " vertices held back"));
   messages.print(
       text("safety check: ", result.number_of_held_back,
-           " vertices held back (a move would have flipped a face or created a self-intersection)"));
+           " vertices held back (a move would have folded faces or made faces intersect, more than it undid)"));
   messages.print(
       text("largest move of a vertex: ", result.largest_move / l, " l (", result.largest_move, ")"));
 }

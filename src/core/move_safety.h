@@ -3,23 +3,32 @@
 #define PROMINENT_SRC_CORE_MOVE_SAFETY_H
 
 // The safety check of the enhancement steps (doc/method.md §8): a batch of vertex moves (computed all from
-// the old positions, Jacobi style) is applied except where it would flip a face or create a
-// self-intersection, decided with CGAL's exact predicates. A vertex whose move takes part in such a defect is
-// held back (keeps its old position) and the check is repeated around it until no defect remains; the all-old
-// configuration has none, so this terminates. The decisions do not depend on the order of the work, hence not
-// on the number of threads. Connectivity is never touched.
+// the old positions, Jacobi style) is applied except where a move would tangle the mesh further, decided
+// with CGAL's exact predicates. The defects are folded faces and intersecting pairs of faces. A vertex whose
+// move adds more defects around it than it removes is held back (keeps its old position), and the check is
+// repeated around it until no moving vertex adds any; the all-old configuration adds none, so this
+// terminates. The decisions do not depend on the order of the work, hence not on the number of threads.
+// Connectivity is never touched.
 //
 // [ours] On noisy scans a face's own normal can be tens of degrees off the surface and, with noise along
-// the surface, faces are folded over. What a move may not do is turn a face from facing along the surface to
-// facing against it, the surface being the face's mollified input normal (the mean of the input normals of
-// the faces around its vertices): a folded face may unfold, an unfolded one may not fold. Two stricter rules
-// of earlier versions (no face may turn against its own input normal, none may tilt beyond 60 degrees from
-// the mollified normal) kept folded faces folded and held back most vertices at noise along the surface
-// (benchmark/RESULTS-enhance.md, "Folded faces").
+// the surface, faces are folded over. A face is folded when it faces against the surface, the surface
+// being its mollified input normal (the mean of the input normals of the faces around its vertices) or
+// the filtered normals given by `set_surface_normals`. Two stricter rules of earlier versions (no face may
+// turn against its own input normal, none may tilt beyond 60 degrees from the mollified normal) kept folded
+// faces folded and held back most vertices at noise along the surface (benchmark/RESULTS-enhance.md,
+// "Folded faces").
+//
+// The score of a moving vertex is the sum, over its faces and over the candidate pairs with a face of its
+// own, of +1 for a defect the moves create and -1 for one they remove. [ours] Where the mesh is not tangled,
+// nothing can be removed, so this is the rule of earlier versions: no face may fold and no new pair may
+// intersect. Where noise along the surface has tangled it, the rule of earlier versions, that no pair may
+// newly intersect, held back the untangling moves themselves, since the moves that separate overlapping
+// faces touch others on the way (benchmark/RESULTS-enhance.md, "Trading defects"). A move that makes a
+// face degenerate is always refused.
 //
 // Self-intersections are searched between a face and the faces of its 2-ring that share at most a vertex:
 // the moves of one step are a fraction of an edge length, so a new contact can only arise between faces
-// that are that close. Pairs that already intersected before the moves are not new and are ignored.
+// that are that close.
 
 #include <prominent/core/array_mesh.h>
 #include "core/parallel.h"
@@ -38,7 +47,7 @@
 
 namespace prominent::internal {
 
-/// Applies batches of vertex moves to a mesh without flipping faces or creating self-intersections.
+/// Applies batches of vertex moves to a mesh without tangling it further (folded faces, self-intersections).
 class Move_safety {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Point = Kernel::Point_3;
@@ -84,8 +93,9 @@ class Move_safety {
   }
 
   /// applies the moves `proposed` (new positions, equal to `points` where a vertex does not move) to
-  /// `points`, holding back the vertices whose move would flip a face or create a self-intersection;
-  /// sets `is_held_back[i]` for those and returns how many there were.
+  /// `points`, holding back the vertices whose move would add defects around them (more folded faces and
+  /// intersecting pairs created than removed) or make a face degenerate; sets `is_held_back[i]` for those
+  /// and returns how many there were.
   std::size_t apply(std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& proposed,
                     std::vector<std::uint8_t>& is_held_back) const {
     const std::size_t n = flat_.size(), m = flat_.triangles.size();
@@ -93,33 +103,84 @@ class Move_safety {
     for (Index f = 0; f < m; ++f)
       for (Index i : flat_.triangles[f])
         if (proposed[i] != points[i]) is_dirty[f] = 1;
+    // per face and per candidate pair, the change of its defect from `points` to `proposed`. A pair that
+    // does not intersect after the moves changes by -1 or 0, depending on whether it did before: that is
+    // only decided (`is_undecided`) for the pairs around a vertex that would otherwise be held back.
+    std::vector<std::int8_t> fold_change(m, 0), pair_change(pairs_.size(), 0);
+    std::vector<std::uint8_t> is_refused(m, 0), is_undecided(pairs_.size(), 0), is_candidate_face(m, 0);
+    std::vector<int> score(n, 0);
+    const auto is_moving = [&](Index i) { return proposed[i] != points[i]; };
+    const auto update_scores = [&] {
+      std::fill(score.begin(), score.end(), 0);
+      for (Index f = 0; f < m; ++f) {
+        const auto& s = flat_.triangles[f];
+        if (fold_change[f] != 0)
+          for (Index i : s)
+            if (is_moving(i)) score[i] += fold_change[f];
+        for (Index k = pair_offsets_[f]; k < pair_offsets_[f + 1]; ++k) {
+          if (pair_change[k] == 0) continue;
+          for (Index i : s)
+            if (is_moving(i)) score[i] += pair_change[k];
+          for (Index i : flat_.triangles[pairs_[k]])
+            if (is_moving(i) && i != s[0] && i != s[1] && i != s[2]) score[i] += pair_change[k];
+        }
+      }
+    };
     std::size_t held = 0;
-    Thread_local<std::vector<Index>> failures([] { return std::vector<Index>(); });
     for (;;) {
       parallel_for_each_index(m, threads_, {}, [&](std::size_t f) {
-        std::vector<Index>& failed = failures.local();
-        if (is_dirty[f] && is_flipped(points, proposed, Index(f))) failed.push_back(Index(f));
+        if (is_dirty[f]) {
+          const Fold_change change = fold_change_of(points, proposed, Index(f));
+          fold_change[f] = change.change;
+          is_refused[f] = change.is_refused;
+        }
         for (Index k = pair_offsets_[f]; k < pair_offsets_[f + 1]; ++k) {
           const Index g = pairs_[k];
-          if ((is_dirty[f] || is_dirty[g]) && is_new_intersection(points, proposed, Index(f), g)) {
-            failed.push_back(Index(f));
-            failed.push_back(g);
-          }
+          if (!is_dirty[f] && !is_dirty[g]) continue;
+          const bool is_after = do_intersect(proposed, flat_.triangles[f], flat_.triangles[g]);
+          pair_change[k] =
+              std::int8_t(is_after && !do_intersect(points, flat_.triangles[f], flat_.triangles[g]));
+          is_undecided[k] = !is_after;
         }
       });
-      std::vector<Index> failed_faces;
-      collect(failures, failed_faces);
-      if (failed_faces.empty()) break;
-      std::fill(is_dirty.begin(), is_dirty.end(), 0);
-      for (Index f : failed_faces)
-        for (Index i : flat_.triangles[f]) {
-          if (proposed[i] == points[i]) continue;
-          proposed[i] = points[i];
-          if (!is_held_back[i]) ++held;
-          is_held_back[i] = 1;
+      update_scores();
+      // the removals around the vertices that would be held back on the creations alone
+      std::fill(is_candidate_face.begin(), is_candidate_face.end(), 0);
+      bool is_any_candidate = false;
+      for (std::size_t i = 0; i < n; ++i)
+        if (score[i] > 0) {
+          is_any_candidate = true;
           for (Index k = flat_.face_offsets[i]; k < flat_.face_offsets[i + 1]; ++k)
-            is_dirty[flat_.vertex_faces[k]] = 1;
+            is_candidate_face[flat_.vertex_faces[k]] = 1;
         }
+      if (is_any_candidate) {
+        parallel_for_each_index(m, threads_, {}, [&](std::size_t f) {
+          for (Index k = pair_offsets_[f]; k < pair_offsets_[f + 1]; ++k) {
+            const Index g = pairs_[k];
+            if (!is_undecided[k] || (!is_candidate_face[f] && !is_candidate_face[g])) continue;
+            is_undecided[k] = 0;
+            pair_change[k] = -std::int8_t(do_intersect(points, flat_.triangles[f], flat_.triangles[g]));
+          }
+        });
+        update_scores();
+      }
+      std::vector<Index> held_now;
+      for (Index f = 0; f < m; ++f)
+        if (is_refused[f])
+          for (Index i : flat_.triangles[f])
+            if (is_moving(i)) held_now.push_back(i);
+      for (std::size_t i = 0; i < n; ++i)
+        if (score[i] > 0) held_now.push_back(Index(i));
+      if (held_now.empty()) break;
+      std::fill(is_dirty.begin(), is_dirty.end(), 0);
+      for (Index i : held_now) {
+        if (!is_moving(i)) continue;
+        proposed[i] = points[i];
+        if (!is_held_back[i]) ++held;
+        is_held_back[i] = 1;
+        for (Index k = flat_.face_offsets[i]; k < flat_.face_offsets[i + 1]; ++k)
+          is_dirty[flat_.vertex_faces[k]] = 1;
+      }
     }
     for (std::size_t i = 0; i < n; ++i) points[i] = proposed[i];
     return held;
@@ -130,16 +191,6 @@ class Move_safety {
 
  private:
   static Point point(const Eigen::Vector3d& p) { return Point(p.x(), p.y(), p.z()); }
-
-  // the failed faces of every thread, merged and sorted so that the outcome does not depend on threads
-  static void collect(Thread_local<std::vector<Index>>& failures, std::vector<Index>& out) {
-    failures.for_each([&](std::vector<Index>& list) {
-      out.insert(out.end(), list.begin(), list.end());
-      list.clear();
-    });
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-  }
 
   // the unit normal of face f at `points`, zero when it is degenerate
   Eigen::Vector3d unit_normal(const std::vector<Eigen::Vector3d>& points, Index f) const {
@@ -158,26 +209,36 @@ class Move_safety {
                              point(points[t[0]] + unit));
   }
 
-  // A face flips when a move turns it from facing along the surface to facing against it, "the surface"
-  // being its mollified input normal; a new degenerate face counts as flipped. [ours] On a noisy scan a
-  // face's own normal can be tens of degrees off the surface, and with noise along the surface faces are
-  // folded over (facing against it): such a face may unfold, and once unfolded it may not fold again. A
-  // face's own normal is the reference only where the mollified one vanishes: it may then turn neither
-  // against its normal before the move nor against its normal in the input (small rotations cannot add
-  // up to a turn-over). A face degenerate before has no normal.
-  bool is_flipped(const std::vector<Eigen::Vector3d>& old_points, const std::vector<Eigen::Vector3d>& points,
-                  Index f) const {
+  struct Fold_change {
+    std::int8_t change = 0;   // +1: the face turns against the surface; -1: it turns back; 0: neither
+    bool is_refused = false;  // the move makes the face degenerate, or turns it where no surface is known
+  };
+
+  // the change of face f's fold (facing against the surface) from `old_points` to `points`
+  Fold_change fold_change_of(const std::vector<Eigen::Vector3d>& old_points,
+                             const std::vector<Eigen::Vector3d>& points, Index f) const {
+    Fold_change result;
     const Eigen::Vector3d unit = unit_normal(old_points, f);
     const CGAL::Orientation before = orientation_against(old_points, f, unit);
-    if (before == CGAL::COPLANAR) return false;
-    if (orientation_against(points, f, unit) == CGAL::COPLANAR) return true;
-    const CGAL::Orientation reference = reference_orientations_[f];  // the sign of "facing along"
-    if (reference == CGAL::COPLANAR) return orientation_against(points, f, unit) != before;
-    if (surface_orientations_[f] != CGAL::COPLANAR)
-      return orientation_against(points, f, surface_normals_[f]) != reference &&
-             orientation_against(old_points, f, surface_normals_[f]) == reference;
-    return orientation_against(points, f, unit) != before ||
-           orientation_against(points, f, reference_normals_[f]) != reference;
+    if (before == CGAL::COPLANAR) return result;
+    if (orientation_against(points, f, unit) == CGAL::COPLANAR) {
+      result.is_refused = true;
+      return result;
+    }
+    const CGAL::Orientation reference = reference_orientations_[f];
+    if (reference == CGAL::COPLANAR) {
+      result.is_refused = orientation_against(points, f, unit) != before;
+      return result;
+    }
+    if (surface_orientations_[f] != CGAL::COPLANAR) {
+      const bool was_folded = orientation_against(old_points, f, surface_normals_[f]) != reference;
+      const bool is_folded = orientation_against(points, f, surface_normals_[f]) != reference;
+      result.change = std::int8_t(int(is_folded) - int(was_folded));
+      return result;
+    }
+    result.is_refused = orientation_against(points, f, unit) != before ||
+                        orientation_against(points, f, reference_normals_[f]) != reference;
+    return result;
   }
 
   static bool boxes_overlap(const std::vector<Eigen::Vector3d>& points, const std::array<Index, 3>& s,
@@ -208,13 +269,6 @@ class Move_safety {
           return CGAL::do_intersect(opposite_first, second) || CGAL::do_intersect(opposite_second, first);
         }
     return CGAL::do_intersect(first, second);
-  }
-
-  bool is_new_intersection(const std::vector<Eigen::Vector3d>& old_points,
-                           const std::vector<Eigen::Vector3d>& points, Index f, Index g) const {
-    const auto& s = flat_.triangles[f];
-    const auto& t = flat_.triangles[g];
-    return do_intersect(points, s, t) && !do_intersect(old_points, s, t);
   }
 
   // for every face f, the faces g > f of its 2-ring (incident to a neighbour of a vertex of f) that share

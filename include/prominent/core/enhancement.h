@@ -187,8 +187,8 @@ struct Enhance_settings {
   /// the radius of the neighbourhood whose heights over the base bound a vertex in the flow (the
   /// stopping rule, paper Fig. 11).
   Length height_range_radius = edge_lengths(3);
-  /// whether moves that would flip a face or create a self-intersection (CGAL's exact predicates) are
-  /// held back.
+  /// whether moves that would tangle the mesh further (fold faces over or make faces intersect, by CGAL's
+  /// exact predicates, more than they unfold and separate) are held back.
   bool do_safety_check = true;
   /// number of threads of every step, the field chain's included (its own `threads` is not used); 0 lets
   /// TBB choose, 1 runs sequentially. Results do not depend on it.
