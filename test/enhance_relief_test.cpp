@@ -4,7 +4,7 @@
 #include <prominent/enhance_relief.h>
 #include <prominent/internal/mesh_scale.h>
 
-#include "core/move_safety.h"
+#include "core/checked_moves.h"
 #include "support/test_meshes.h"
 
 #include <synthetic/synthetic_relief.h>
@@ -714,8 +714,6 @@ TEST(MoveSafety, UntanglesATangledMeshAndNeverTanglesAnUntangledOne) {
                                  : noisy_height_field([](double, double) { return 0.; }, 30, 0.3, 3);
     const double l = prominent::internal::median_edge_length(mesh, mesh.points());
     const prominent::Array_mesh flat = array_mesh(mesh);
-    prominent::internal::Move_safety safety(flat, 2);
-    safety.set_surface_normals(std::vector<Vector3d>(flat.triangles.size(), Vector3d::UnitZ()));
     std::vector<Vector3d> points = flat.points, proposed = points;
     std::mt19937 random(7);
     std::uniform_real_distribution<double> uniform(-0.6 * l, 0.6 * l);
@@ -733,8 +731,8 @@ TEST(MoveSafety, UntanglesATangledMeshAndNeverTanglesAnUntangledOne) {
     }
     const std::size_t before = tangle_count(mesh, points);
     const auto pairs_before = intersecting_pairs(mesh);
-    std::vector<std::uint8_t> is_held(flat.size(), 0);
-    const std::size_t held = safety.apply(points, proposed, is_held);
+    const std::size_t held = prominent::internal::apply_checked_moves(
+        flat, points, proposed, std::vector<Vector3d>(flat.triangles.size(), Vector3d::UnitZ()), 2);
     const std::size_t after = tangle_count(mesh, points);
     Mesh moved = mesh;
     for (Vertex v : moved.vertices()) {

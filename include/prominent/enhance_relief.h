@@ -89,8 +89,8 @@ Enhancement_inputs enhancement_inputs(const Mesh_copy<TriangleMesh>& copy, const
 /// the field term. Positions are written through the vertex point map; vertex order and connectivity never
 /// change. A move that would fold faces over or make faces intersect (CGAL's exact predicates), more than it
 /// unfolds and separates around its vertex, is held back and counted: on a mesh without folds or
-/// self-intersections, none is created. \tparam TriangleMesh a model of `FaceListGraph`; triangles only \param np accepts
-/// `vertex_point_map` (read and written), `geom_traits`, `filter_kind`, `filter_scale`,
+/// self-intersections, none is created. \tparam TriangleMesh a model of `FaceListGraph`; triangles only
+/// \param np accepts `vertex_point_map` (read and written), `geom_traits`, `filter_kind`, `filter_scale`,
 /// `filter_neighborhood`,
 ///        `inflation_factor`, `bilateral_iterations`, `flow_iterations`, `pre_smoothing_iterations`,
 ///        `flow_step`, `flow_step_cap`, `height_range_radius`, `vertex_is_constrained_map`,

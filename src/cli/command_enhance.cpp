@@ -222,9 +222,9 @@ void print_summary(const Messages& messages, const Enhancement_result& result) {
                         percent(flow.number_of_frozen, flow.number_of_free),
                         " of the free vertices, largest step ", flow.largest_step / l, " l, largest move ",
                         flow.largest_move / l, " l, ", flow.number_of_held_back, " vertices held back"));
-  messages.print(
-      text("safety check: ", result.number_of_held_back,
-           " vertices held back (a move would have folded faces or made faces intersect, more than it undid)"));
+  messages.print(text(
+      "safety check: ", result.number_of_held_back,
+      " vertices held back (a move would have folded faces or made faces intersect, more than it undid)"));
   messages.print(
       text("largest move of a vertex: ", result.largest_move / l, " l (", result.largest_move, ")"));
 }

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include <prominent/core/enhancement.h>
 
+#include "core/checked_moves.h"
 #include "core/normal_filter.h"
 #include "core/outliers.h"
 #include "core/relief_enhancer.h"
@@ -203,6 +204,19 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
 }
 
 }  // namespace prominent::core
+
+namespace prominent::internal {
+
+std::size_t apply_checked_moves(const Array_mesh& mesh, std::vector<Eigen::Vector3d>& points,
+                                std::vector<Eigen::Vector3d> proposed,
+                                const std::vector<Eigen::Vector3d>& surface_normals, int threads) {
+  Move_safety safety(mesh, threads);
+  if (!surface_normals.empty()) safety.set_surface_normals(surface_normals);
+  std::vector<std::uint8_t> is_held_back(mesh.size(), 0);
+  return safety.apply(points, proposed, is_held_back);
+}
+
+}  // namespace prominent::internal
 
 namespace prominent {
 
