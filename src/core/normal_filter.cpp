@@ -199,11 +199,14 @@ std::vector<Eigen::Vector3d> fit_vertices_to_normals(
     const Array_mesh& mesh, std::vector<Eigen::Vector3d> points, const std::vector<Eigen::Vector3d>& normals,
     int iterations, const std::vector<std::uint8_t>& is_constrained, int threads) {
   const std::size_t n = mesh.size(), m = mesh.triangles.size();
-  std::vector<Eigen::Vector3d> next = points, centroids(m);
+  // per face, the offset of its plane along its filtered normal: the normal times the centroid (one number
+  // per face to read, not a centroid)
+  std::vector<Eigen::Vector3d> next = points;
+  std::vector<double> plane_offsets(m);
   for (int iteration = 0; iteration < iterations; ++iteration) {
     parallel_for_each_index(m, threads, {}, [&](std::size_t f) {
       const auto& t = mesh.triangles[f];
-      centroids[f] = (points[t[0]] + points[t[1]] + points[t[2]]) / 3;
+      plane_offsets[f] = normals[f].dot(points[t[0]] + points[t[1]] + points[t[2]]) / 3;
     });
     parallel_for_each_index(n, threads, {}, [&](std::size_t i) {
       next[i] = points[i];
@@ -214,7 +217,7 @@ std::vector<Eigen::Vector3d> fit_vertices_to_normals(
         const Index f = mesh.vertex_faces[k];
         const Eigen::Vector3d& normal = normals[f];
         if (normal.squaredNorm() == 0) continue;
-        move += normal * normal.dot(centroids[f] - points[i]);
+        move += normal * (plane_offsets[f] - normal.dot(points[i]));
         ++count;
       }
       if (count > 0) next[i] = points[i] + move / double(count);
