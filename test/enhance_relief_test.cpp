@@ -675,15 +675,19 @@ TEST(EnhanceRelief, FewerVerticesStayBehindUnderStrongNoiseAlongTheSurface) {
   EXPECT_LT(intersecting_pairs(mesh).size(), intersecting_before.size() / 4);
 }
 
-/// the faces of `mesh` facing downwards (against +z), and its pairs of intersecting faces, at `points`.
-std::size_t tangle_count(Mesh mesh, const std::vector<Vector3d>& points) {
+/// the faces of `mesh` facing against `surface` (one unit normal per face) and its pairs of intersecting
+/// faces, at `points`.
+std::size_t tangle_count(Mesh mesh, const std::vector<Vector3d>& points,
+                         const std::vector<Vector3d>& surface) {
   for (Vertex v : mesh.vertices()) {
     const Vector3d& p = points[std::size_t(v)];
     mesh.point(v) = Point(p.x(), p.y(), p.z());
   }
   std::size_t folded = 0;
   for (auto f : mesh.faces())
-    folded += face_normal(mesh, f, [&](Vertex v) { return to_eigen(mesh.point(v)); }).z() < 0;
+    folded += face_normal(mesh, f, [&](Vertex v) {
+                return to_eigen(mesh.point(v));
+              }).dot(surface[std::size_t(f)]) < 0;
   return folded + intersecting_pairs(mesh).size();
 }
 
@@ -700,20 +704,42 @@ prominent::Array_mesh array_mesh(const Mesh& mesh) {
 }
 
 TEST(MoveSafety, UntanglesATangledMeshAndNeverTanglesAnUntangledOne) {
-  // a plane that noise along and across it (0.5 l) has folded and made to intersect itself. One batch of
-  // moves of each interior vertex to its 1-ring's centroid leaves it far less tangled; random moves (0.6 l
-  // each way) are let through where they remove at least as many defects as they create, so the mesh
-  // ends less tangled although some pairs that did not intersect do now (here 948 defects, then 735, 99
-  // pairs new; the rule of earlier versions let no pair newly intersect). On the same plane with noise
-  // across it only, the same random moves fold no face and make no pair intersect
-  enum class Case { tangled_centroid, tangled_random, untangled_random };
-  for (const Case kind : {Case::tangled_centroid, Case::tangled_random, Case::untangled_random}) {
+  // A plane that noise along and across it (0.5 l) has folded and made to intersect itself. Random moves
+  // (0.6 l each way) are let through where they remove at least as many defects around their vertex as
+  // they create: the mesh ends less tangled, although some pairs that did not intersect do now (here 948
+  // defects, then 735, 99 pairs new). The rule of earlier versions, no new defect at all, held back 813
+  // vertices and left 909 defects, none new. One batch of moves to the 1-ring centroids untangles the plane
+  // under either rule (948 defects, then 5). On a plane with noise across it only, and on a sphere with
+  // radial noise (which, unlike a height field, can intersect itself without a face folding), the same
+  // random moves fold no face and make no pair intersect
+  enum class Case { tangled_centroid, tangled_random, untangled_plane, untangled_sphere };
+  for (const Case kind :
+       {Case::tangled_centroid, Case::tangled_random, Case::untangled_plane, Case::untangled_sphere}) {
     SCOPED_TRACE(int(kind));
-    const bool is_tangled = kind != Case::untangled_random;
-    const Mesh mesh = is_tangled ? plane_with_noise_along_and_across(30, 0.5, 3)
-                                 : noisy_height_field([](double, double) { return 0.; }, 30, 0.3, 3);
+    Mesh mesh;
+    if (kind == Case::untangled_plane) {
+      mesh = noisy_height_field([](double, double) { return 0.; }, 30, 0.3, 3);
+    } else if (kind == Case::untangled_sphere) {
+      mesh = prominent::test::build_mesh<Mesh>(prominent::test::make_sphere(1, 4));
+      const double l = prominent::internal::median_edge_length(mesh, mesh.points());
+      std::mt19937 random(5);
+      std::normal_distribution<double> noise(0, 0.3 * l);
+      for (Vertex v : mesh.vertices()) {
+        const Vector3d p = to_eigen(mesh.point(v));
+        const Vector3d q = p * (1 + noise(random) / p.norm());
+        mesh.point(v) = Point(q.x(), q.y(), q.z());
+      }
+    } else {
+      mesh = plane_with_noise_along_and_across(30, 0.5, 3);
+    }
     const double l = prominent::internal::median_edge_length(mesh, mesh.points());
     const prominent::Array_mesh flat = array_mesh(mesh);
+    std::vector<Vector3d> surface(flat.triangles.size(), Vector3d::UnitZ());
+    if (kind == Case::untangled_sphere)
+      for (std::size_t f = 0; f < surface.size(); ++f) {
+        const auto& t = flat.triangles[f];
+        surface[f] = (flat.points[t[0]] + flat.points[t[1]] + flat.points[t[2]]).normalized();
+      }
     std::vector<Vector3d> points = flat.points, proposed = points;
     std::mt19937 random(7);
     std::uniform_real_distribution<double> uniform(-0.6 * l, 0.6 * l);
@@ -729,11 +755,10 @@ TEST(MoveSafety, UntanglesATangledMeshAndNeverTanglesAnUntangledOne) {
         proposed[i] += Vector3d(uniform(random), uniform(random), uniform(random));
       }
     }
-    const std::size_t before = tangle_count(mesh, points);
+    const std::size_t before = tangle_count(mesh, points, surface);
     const auto pairs_before = intersecting_pairs(mesh);
-    const std::size_t held = prominent::internal::apply_checked_moves(
-        flat, points, proposed, std::vector<Vector3d>(flat.triangles.size(), Vector3d::UnitZ()), 2);
-    const std::size_t after = tangle_count(mesh, points);
+    const std::size_t held = prominent::internal::apply_checked_moves(flat, points, proposed, surface, 2);
+    const std::size_t after = tangle_count(mesh, points, surface);
     Mesh moved = mesh;
     for (Vertex v : moved.vertices()) {
       const Vector3d& p = points[std::size_t(v)];
@@ -748,10 +773,11 @@ TEST(MoveSafety, UntanglesATangledMeshAndNeverTanglesAnUntangledOne) {
         break;
       case Case::tangled_random:
         EXPECT_GT(held, 0u);
-        EXPECT_LT(after, before);
-        EXPECT_GT(created, 0u);  // trades were made
+        EXPECT_LT(double(after), 0.85 * double(before));  // the rule of earlier versions: 0.96
+        EXPECT_GT(created, 0u);                           // trades were made
         break;
-      case Case::untangled_random:
+      case Case::untangled_plane:
+      case Case::untangled_sphere:
         EXPECT_GT(held, 0u);
         EXPECT_EQ(before, 0u);
         EXPECT_EQ(after, 0u);

@@ -17,7 +17,7 @@ namespace prominent::internal {
 
 /// applies the moves `proposed` (one position per vertex of `mesh`) to `points` through the safety check,
 /// with `surface_normals` (one unit normal per face) as the surface the faces must keep facing along, or
-/// the mollified normals of `points` when it is empty; returns the number of vertices held back.
+/// the mollified normals of `mesh.points` when it is empty; returns the number of vertices held back.
 std::size_t apply_checked_moves(const Array_mesh& mesh, std::vector<Eigen::Vector3d>& points,
                                 std::vector<Eigen::Vector3d> proposed,
                                 const std::vector<Eigen::Vector3d>& surface_normals, int threads);

@@ -3,11 +3,11 @@
 #define PROMINENT_SRC_CORE_MOVE_SAFETY_H
 
 // The safety check of the enhancement steps (doc/method.md §8): a batch of vertex moves (computed all from
-// the old positions, Jacobi style) is applied except where a move would tangle the mesh further, decided
-// with CGAL's exact predicates. The defects are folded faces and intersecting pairs of faces. A vertex whose
-// move adds more defects around it than it removes is held back (keeps its old position), and the check is
-// repeated around it until no moving vertex adds any; the all-old configuration adds none, so this
-// terminates. The decisions do not depend on the order of the work, hence not on the number of threads.
+// the old positions, Jacobi style) is applied except where a move would tangle the mesh further around its
+// vertex, decided with CGAL's exact predicates. The defects are folded faces and intersecting pairs of faces.
+// A vertex whose move adds more defects around it than it removes is held back (keeps its old position), and
+// the check is repeated around it until no moving vertex adds any; the all-old configuration adds none, so
+// this terminates. The decisions do not depend on the order of the work, hence not on the number of threads.
 // Connectivity is never touched.
 //
 // [ours] On noisy scans a face's own normal can be tens of degrees off the surface and, with noise along
@@ -23,8 +23,10 @@
 // nothing can be removed, so this is the rule of earlier versions: no face may fold and no new pair may
 // intersect. Where noise along the surface has tangled it, the rule of earlier versions, that no pair may
 // newly intersect, held back the untangling moves themselves, since the moves that separate overlapping
-// faces touch others on the way (benchmark/RESULTS-enhance.md, "Trading defects"). A move that makes a
-// face degenerate is always refused.
+// faces touch others on the way (benchmark/RESULTS-enhance.md, "Trading defects"). The score is a
+// vertex's own: a pair counts for each of its moving vertices, so the mesh's total count of defects is not
+// bound to fall, though it did in every measured case. A move that makes a face degenerate (or turns it by
+// exactly a right angle, which the same exact test cannot tell apart) is always refused.
 //
 // Self-intersections are searched between a face and the faces of its 2-ring that share at most a vertex:
 // the moves of one step are a fraction of an edge length, so a new contact can only arise between faces
