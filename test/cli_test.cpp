@@ -193,6 +193,39 @@ TEST(Cli, InfoJsonHasTheCounts) {
   EXPECT_TRUE(quiet.err.empty()) << quiet.err;
 }
 
+// Noise correlated along scan lines: the JSON report and the text name the anisotropy and apply it; white
+// noise leaves the 2-ring reading as it is.
+TEST(Cli, InfoReportsTheNoiseAnisotropyOfScanLines) {
+  Temporary_directory directory;
+  const auto height = [](double x, double y) { return 3 * std::sin(x / 8) * std::cos(y / 10); };
+  prominent::test::Soup lines = prominent::test::make_height_field(70, 0.2, 3, height);
+  prominent::test::add_scan_line_noise(lines, 70, 0.3, 25, 3);
+  prominent::test::write_off(lines, directory.file("lines.off"));
+  const Cli_run json_run = directory.run("info --json " + quote(directory.file("lines.off")));
+  ASSERT_EQ(json_run.exit_code, 0) << json_run.err;
+  const nlohmann::json mesh = nlohmann::json::parse(json_run.out)["mesh"];
+  EXPECT_TRUE(mesh["is_noise_anisotropic"].get<bool>());
+  EXPECT_GT(mesh["noise_anisotropy"].get<double>(), 1.15);
+  EXPECT_GT(mesh["noise_anisotropy_error"].get<double>(), 0);
+  EXPECT_NEAR(mesh["noise"].get<double>(),
+              mesh["isotropic_noise"].get<double>() * mesh["noise_anisotropy"].get<double>(), 1e-9);
+  const Cli_run text_run = directory.run("info " + quote(directory.file("lines.off")));
+  ASSERT_EQ(text_run.exit_code, 0) << text_run.err;
+  EXPECT_NE(text_run.out.find("noise anisotropy"), std::string::npos) << text_run.out;
+  EXPECT_NE(text_run.out.find("correlated along one direction"), std::string::npos) << text_run.out;
+
+  prominent::test::Soup white = prominent::test::make_height_field(70, 0.2, 3, height);
+  std::mt19937 random(5);
+  std::normal_distribution<double> noise(0, 0.3);
+  for (auto& p : white.points) p.z() += noise(random);
+  prominent::test::write_off(white, directory.file("white.off"));
+  const Cli_run white_run = directory.run("info --json " + quote(directory.file("white.off")));
+  ASSERT_EQ(white_run.exit_code, 0) << white_run.err;
+  const nlohmann::json white_mesh = nlohmann::json::parse(white_run.out)["mesh"];
+  EXPECT_FALSE(white_mesh["is_noise_anisotropic"].get<bool>());
+  EXPECT_EQ(white_mesh["noise"].get<double>(), white_mesh["isotropic_noise"].get<double>());
+}
+
 TEST(Cli, RefusesToOverwriteTheInput) {
   Temporary_directory directory;
   const std::string input = directory.file("input.ply");

@@ -76,6 +76,56 @@ TEST(ScanEstimates, SampleLargeMeshesAndAgreeAcrossThreads) {
   EXPECT_NEAR(one.noise * one.median_edge_length, 0.2, 0.04);
 }
 
+/// a gently curved height field of spacing 1 whose noise of `sigma` along z is correlated along its rows
+/// (x) over `correlation` vertices and independent across them.
+Soup scan_line_height_field(double sigma, double correlation, unsigned seed) {
+  Soup soup = prominent::test::make_height_field(
+      80, 0.2, seed, [](double x, double y) { return 4 * std::sin(x / 9) * std::cos(y / 11); });
+  prominent::test::add_scan_line_noise(soup, 80, sigma, correlation, seed);
+  return soup;
+}
+
+// The 2-ring quadric absorbs part of noise correlated along rows and reads it low; the profiles across
+// the rows read it, and their anisotropy brings the estimate back. Noise independent from vertex to
+// vertex keeps the quadric's reading exactly.
+TEST(ScanEstimates, NoiseCorrelatedAlongScanLinesIsReadAcrossThem) {
+  for (double sigma : {0.15, 0.3}) {
+    SCOPED_TRACE(sigma);
+    const prominent::Array_mesh mesh = array_mesh_of(scan_line_height_field(sigma, 25, 4));
+    const prominent::Scan_estimates estimates = prominent::core::estimate_scan(mesh);
+    const double l = estimates.median_edge_length;
+    EXPECT_LT(estimates.isotropic_noise * l, 0.8 * sigma);
+    EXPECT_TRUE(estimates.is_noise_anisotropic);
+    EXPECT_GT(estimates.noise_anisotropy, 1.15);
+    EXPECT_GT(estimates.number_of_anisotropy_samples, 1800u);
+    EXPECT_NEAR(estimates.noise * l, sigma, 0.15 * sigma);
+    EXPECT_NEAR(estimates.noise / estimates.isotropic_noise, estimates.noise_anisotropy, 1e-12);
+  }
+  const prominent::Array_mesh white = array_mesh_of(noisy_height_field(0.3, 4));
+  const prominent::Scan_estimates estimates = prominent::core::estimate_scan(white);
+  EXPECT_FALSE(estimates.is_noise_anisotropic);
+  EXPECT_NEAR(estimates.noise_anisotropy, 1, 0.03);
+  EXPECT_GT(estimates.noise_anisotropy_error, 0);
+  EXPECT_EQ(estimates.noise, estimates.isotropic_noise);
+}
+
+TEST(ScanEstimates, TheAnisotropyDoesNotDependOnTheThreadsAndCanBeLeftOut) {
+  const prominent::Array_mesh mesh = array_mesh_of(scan_line_height_field(0.3, 25, 6));
+  prominent::Scan_estimate_settings settings;
+  settings.threads = 1;
+  const prominent::Scan_estimates one = prominent::core::estimate_scan(mesh, settings);
+  settings.threads = 2;
+  const prominent::Scan_estimates two = prominent::core::estimate_scan(mesh, settings);
+  EXPECT_EQ(one.noise_anisotropy, two.noise_anisotropy);
+  EXPECT_EQ(one.noise_anisotropy_error, two.noise_anisotropy_error);
+  EXPECT_EQ(one.noise, two.noise);
+  settings.anisotropy_samples = 0;
+  const prominent::Scan_estimates left_out = prominent::core::estimate_scan(mesh, settings);
+  EXPECT_EQ(left_out.noise, one.isotropic_noise);
+  EXPECT_EQ(left_out.noise_anisotropy, 1);
+  EXPECT_FALSE(left_out.is_noise_anisotropic);
+}
+
 /// a corrugation of wavelength `wavelength` and slope at most 0.4 over a grid of spacing 1, with Gaussian
 /// noise of `sigma` along z.
 Soup corrugation(double wavelength, double sigma, unsigned seed) {

@@ -61,6 +61,14 @@ void print_text(const io::Mesh_report& report) {
   std::printf("  bounding box         %s\n", describe_box(m.bounding_box).c_str());
   std::printf("  median edge length l %.6g\n", m.median_edge_length);
   std::printf("  noise (estimated)    %.3g l (%.3g)\n", m.noise, m.noise * m.median_edge_length);
+  if (m.noise_anisotropy_error > 0) {
+    const std::string reading = m.is_noise_anisotropic
+                                    ? "correlated along one direction (scan lines): the 2-ring fits' " +
+                                          text(m.isotropic_noise) + " l times it"
+                                    : "no more than relief alone reads (the 2-ring fits' reading stands)";
+    std::printf("  noise anisotropy     %.3g +- %.2g: %s\n", m.noise_anisotropy, m.noise_anisotropy_error,
+                reading.c_str());
+  }
   const std::string jets = m.feature_jet_radius > 0 ? "jets of radius " + text(m.feature_jet_radius) + " l"
                                                     : std::string("2-ring jets");
   if (m.feature_scale > 0)

@@ -106,6 +106,9 @@ void print_field_parameters(const Messages& messages, const Field_settings& sett
     line << (result.adaptive_jet_radius > 0 ? ", chosen by the scan's noise " : "; the scan's noise ")
          << result.estimated_noise << " l";
   }
+  if (result.estimated_noise >= 0 && result.noise_anisotropy > 1)
+    line << " (the 2-ring fits' reading times " << result.noise_anisotropy
+         << ", the anisotropy of noise correlated along one direction)";
   messages.print(line.str());
   if (result.scale_agreement >= 0) {
     line.str("");

@@ -24,17 +24,20 @@ class Neighborhood_gatherer {
  public:
   explicit Neighborhood_gatherer(std::size_t number_of_vertices) : stamp_(number_of_vertices, 0) {}
 
-  /// collects into `out` vertex `seed` (first) and every vertex at most `rings` edges from it.
-  void gather_rings(const Array_mesh& flat, Index seed, int rings, std::vector<Index>& out) {
+  /// collects into `out` vertex `seed` (first) and every vertex at most `rings` edges from it, ring by
+  /// ring; returns where the last ring (exactly `rings` edges away) begins in `out` (`out.size()`: the
+  /// mesh ends before it).
+  std::size_t gather_rings(const Array_mesh& flat, Index seed, int rings, std::vector<Index>& out) {
     start(seed, out);
     std::size_t ring_begin = 0;
     for (int r = 0; r < rings; ++r) {
       const std::size_t ring_end = out.size();
       for (std::size_t k = ring_begin; k < ring_end; ++k)
         visit_neighbors(flat, out[k], out, [](Index) { return true; });
-      if (out.size() == ring_end) break;
+      if (out.size() == ring_end) return out.size();
       ring_begin = ring_end;
     }
+    return ring_begin;
   }
 
   /// collects into `out` vertex `seed` (first) and every vertex reached from it through vertices

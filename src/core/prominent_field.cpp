@@ -143,7 +143,9 @@ Field_values compute_prominent_field(const Array_mesh& mesh, const Field_setting
   if (settings.is_scale_adaptive && !(jets.radius.value > 0)) {
     Scan_estimate_settings scan;
     scan.threads = settings.threads;
-    result.estimated_noise = estimate_scan(mesh, scan).noise;
+    const Scan_estimates estimates = estimate_scan(mesh, scan);
+    result.estimated_noise = estimates.noise;
+    if (estimates.is_noise_anisotropic) result.noise_anisotropy = estimates.noise_anisotropy;
     const Noise_adapted_scales scales = noise_adapted_scales(result.estimated_noise);
     result.adaptive_jet_radius = scales.jet_radius;
     result.adaptive_smoothing = scales.smoothing_along;
@@ -187,7 +189,9 @@ Field_values compute_prominent_field(const Array_mesh& mesh, const Field_setting
       result.estimated_noise < 0) {  // not estimated for the jets
     Scan_estimate_settings scan;
     scan.threads = settings.threads;
-    result.estimated_noise = estimate_scan(mesh, scan).noise;
+    const Scan_estimates estimates = estimate_scan(mesh, scan);
+    result.estimated_noise = estimates.noise;
+    if (estimates.is_noise_anisotropic) result.noise_anisotropy = estimates.noise_anisotropy;
   }
   rule.bend_threshold =
       std::max(settings.bend_threshold.resolve(l),

@@ -8,8 +8,10 @@
 #include "core/quadric_fit.h"
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -61,6 +63,216 @@ Index nearest_by_descent(const Array_mesh& mesh, Index start, const Eigen::Vecto
 }
 
 constexpr Index no_vertex = std::numeric_limits<Index>::max();
+
+// The noise's anisotropy (doc/method.md §13, "Noise correlated along one direction"): the variance of
+// short height profiles through a vertex, in the direction in which the scan around it varies most,
+// against the variance in a direction of no preference.
+constexpr int profile_rings = 3;           // a profile patch: the vertex's 3-ring
+constexpr int partner_ring = 7;            // the partners that choose the direction: 7 edges away...
+constexpr int partner_sectors = 6;         // ... one per sector of the tangent plane around the vertex
+constexpr int profile_directions = 6;      // directions k pi / 6 of the tangent plane
+constexpr int strips_per_side = 2;         // 5 parallel strips across a direction...
+constexpr double strip_width = 0.8;        // ... each 0.8 l wide...
+constexpr double strip_half_length = 2.6;  // ... and 5.2 l long: a quadratic is fitted along each
+constexpr int anisotropy_groups = 10;      // the standard error: from 10 interleaved groups of the samples
+// it applies where it exceeds 1 by 3 standard errors and by 5 %: on relief the partners choose the
+// direction across the features, whose profiles the quadratics fit less well, and noise independent from
+// vertex to vertex reads 0.99-1.01 with a standard error of 0.003-0.007 (20 000 vertices)
+constexpr double anisotropy_significance = 3;
+constexpr double anisotropy_least_effect = 0.05;
+constexpr double pi = 3.14159265358979323846;
+
+/// a vertex's 3-ring in its principal frame: each point's height along the normal and its tangent
+/// coordinates u, v, from the vertex, in units of l.
+struct Profile_patch {
+  Eigen::Vector3d normal, u, v;
+  std::vector<Eigen::Vector3d> local;  // (height, u, v)
+  bool is_valid = false;
+};
+
+void make_profile_patch(const Array_mesh& mesh, const std::vector<Index>& ring, double l,
+                        Profile_patch& patch) {
+  patch.is_valid = false;
+  patch.local.clear();
+  if (ring.size() < internal::minimal_quadric_points) return;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (Index j : ring) mean += mesh.points[j];
+  mean /= double(ring.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (Index j : ring) covariance += (mesh.points[j] - mean) * (mesh.points[j] - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  if (eigen.info() != Eigen::Success) return;
+  patch.normal = eigen.eigenvectors().col(0);  // by increasing eigenvalue: the normal first
+  patch.u = eigen.eigenvectors().col(1);
+  patch.v = eigen.eigenvectors().col(2);
+  const Eigen::Vector3d& origin = mesh.points[ring.front()];
+  for (Index j : ring) {
+    const Eigen::Vector3d d = (mesh.points[j] - origin) / l;
+    patch.local.emplace_back(patch.normal.dot(d), patch.u.dot(d), patch.v.dot(d));
+  }
+  patch.is_valid = true;
+}
+
+/// returns the residual variance (in l^2) of the patch's heights about a quadratic fitted along direction
+/// `theta` (from u towards v) in each of 5 parallel strips across it, pooled over the strips of at least
+/// 4 points; NaN where none has.
+double profile_variance(const Profile_patch& patch, double theta) {
+  constexpr int strips = 2 * strips_per_side + 1;
+  std::array<Eigen::Matrix3d, strips> normal_matrices;
+  std::array<Eigen::Vector3d, strips> rights;
+  std::array<double, strips> squares{};
+  std::array<int, strips> counts{};
+  normal_matrices.fill(Eigen::Matrix3d::Zero());
+  rights.fill(Eigen::Vector3d::Zero());
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (const Eigen::Vector3d& q : patch.local) {
+    const double along = c * q.y() + s * q.z(), across = -s * q.y() + c * q.z();
+    if (std::abs(along) > strip_half_length) continue;
+    const long k = std::lround(across / strip_width);
+    if (std::abs(k) > strips_per_side) continue;
+    const std::size_t strip = std::size_t(k + strips_per_side);
+    const Eigen::Vector3d monomials(1, along, along * along);
+    normal_matrices[strip] += monomials * monomials.transpose();
+    rights[strip] += monomials * q.x();
+    squares[strip] += q.x() * q.x();
+    ++counts[strip];
+  }
+  double total = 0;
+  int degrees_of_freedom = 0;
+  for (std::size_t strip = 0; strip < std::size_t(strips); ++strip) {
+    if (counts[strip] < 4) continue;
+    const Eigen::LDLT<Eigen::Matrix3d> solver(normal_matrices[strip]);
+    if (solver.info() != Eigen::Success) continue;
+    const Eigen::Vector3d coefficients = solver.solve(rights[strip]);
+    total += std::max(0.0, squares[strip] - coefficients.dot(rights[strip]));
+    degrees_of_freedom += counts[strip] - 3;
+  }
+  return degrees_of_freedom > 0 ? total / degrees_of_freedom : std::numeric_limits<double>::quiet_NaN();
+}
+
+using Profile_variances = std::array<double, profile_directions>;
+
+/// sets `variances` to the patch's profile variances in the directions k pi / 6; false where one is NaN.
+bool profile_variances(const Profile_patch& patch, Profile_variances& variances) {
+  for (int k = 0; k < profile_directions; ++k) {
+    variances[std::size_t(k)] = profile_variance(patch, k * pi / profile_directions);
+    if (!std::isfinite(variances[std::size_t(k)])) return false;
+  }
+  return true;
+}
+
+/// returns the anisotropic part of the variances, b cos 2 theta + c sin 2 theta fitted to them, as a
+/// tensor of the tangent plane in space: b (u u^T - v v^T) + c (u v^T + v u^T), which adds across the
+/// slightly different tangent planes of nearby vertices.
+Eigen::Matrix3d anisotropy_tensor(const Profile_patch& patch, const Profile_variances& variances) {
+  double b = 0, c = 0;
+  for (int k = 0; k < profile_directions; ++k) {
+    const double theta = k * pi / profile_directions;
+    b += variances[std::size_t(k)] * std::cos(2 * theta);
+    c += variances[std::size_t(k)] * std::sin(2 * theta);
+  }
+  b *= 2.0 / profile_directions;
+  c *= 2.0 / profile_directions;
+  return b * (patch.u * patch.u.transpose() - patch.v * patch.v.transpose()) +
+         c * (patch.u * patch.v.transpose() + patch.v * patch.u.transpose());
+}
+
+/// one sampled vertex: its profile variance in the direction its partners chose, and in the directions of
+/// its own frame (a direction of no preference each).
+struct Anisotropy_sample {
+  double chosen = std::numeric_limits<double>::quiet_NaN();
+  Profile_variances variances{};
+};
+
+/// returns the anisotropy over the samples `offset`, `offset + stride`, ...: the square root of the
+/// median chosen variance over the mean over the frame's directions of the median variance in each.
+double anisotropy_of(const std::vector<Anisotropy_sample>& samples, std::size_t offset, std::size_t stride) {
+  std::vector<double> values;
+  for (std::size_t s = offset; s < samples.size(); s += stride) values.push_back(samples[s].chosen);
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double chosen = quantile(values, 0.5);
+  double reference = 0;
+  for (std::size_t k = 0; k < std::size_t(profile_directions); ++k) {
+    values.clear();
+    for (std::size_t s = offset; s < samples.size(); s += stride) values.push_back(samples[s].variances[k]);
+    reference += quantile(values, 0.5) / profile_directions;
+  }
+  return reference > 0 ? std::sqrt(chosen / reference) : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// measures `estimates.noise_anisotropy` and its error (see `Scan_estimates`).
+void measure_noise_anisotropy(const Array_mesh& mesh, const Scan_estimate_settings& settings,
+                              Scan_estimates& estimates) {
+  const std::size_t n = mesh.size();
+  const double l = mesh.median_edge_length;
+  const std::vector<Index> sampled = evenly_spread(n, settings.anisotropy_samples);
+  std::vector<Anisotropy_sample> samples(sampled.size());
+  Thread_local<internal::Neighborhood_gatherer> gatherers([n] { return internal::Neighborhood_gatherer(n); });
+  Thread_local<std::vector<Index>> rings([] { return std::vector<Index>(); });
+  Thread_local<std::vector<Index>> far_rings([] { return std::vector<Index>(); });
+  Thread_local<Profile_patch> patches([] { return Profile_patch(); });
+  Thread_local<Profile_patch> partner_patches([] { return Profile_patch(); });
+  parallel_for_each_index(sampled.size(), settings.threads, {}, [&](std::size_t s) {
+    const Index i = sampled[s];
+    internal::Neighborhood_gatherer& gatherer = gatherers.local();
+    std::vector<Index>& ring = rings.local();
+    Profile_patch& patch = patches.local();
+    gatherer.gather_rings(mesh, i, profile_rings, ring);
+    make_profile_patch(mesh, ring, l, patch);
+    Anisotropy_sample sample;
+    if (!patch.is_valid || !profile_variances(patch, sample.variances)) return;
+    // the partners, one per sector around the vertex, do not share its noise: the direction they choose
+    // is one of no preference for noise independent from vertex to vertex
+    std::vector<Index>& far = far_rings.local();
+    const std::size_t begin = gatherer.gather_rings(mesh, i, partner_ring, far);
+    std::array<Index, partner_sectors> partners;
+    partners.fill(no_vertex);
+    for (std::size_t k = begin; k < far.size(); ++k) {
+      const Eigen::Vector3d d = mesh.points[far[k]] - mesh.points[i];
+      const double angle = std::atan2(d.dot(patch.v), d.dot(patch.u));
+      const int sector = std::clamp(int((angle + pi) / (2 * pi / partner_sectors)), 0, partner_sectors - 1);
+      if (partners[std::size_t(sector)] == no_vertex) partners[std::size_t(sector)] = far[k];
+    }
+    Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
+    bool is_chosen = false;
+    Profile_patch& partner = partner_patches.local();
+    for (Index j : partners) {
+      if (j == no_vertex) continue;
+      gatherer.gather_rings(mesh, j, profile_rings, ring);
+      make_profile_patch(mesh, ring, l, partner);
+      Profile_variances variances;
+      if (!partner.is_valid || !profile_variances(partner, variances)) continue;
+      tensor += anisotropy_tensor(partner, variances);
+      is_chosen = true;
+    }
+    if (!is_chosen) return;
+    const double uu = patch.u.dot(tensor * patch.u), vv = patch.v.dot(tensor * patch.v),
+                 uv = patch.u.dot(tensor * patch.v);
+    sample.chosen = profile_variance(patch, 0.5 * std::atan2(2 * uv, uu - vv));
+    samples[s] = sample;
+  });
+  samples.erase(std::remove_if(samples.begin(), samples.end(),
+                               [](const Anisotropy_sample& a) { return !std::isfinite(a.chosen); }),
+                samples.end());
+  estimates.number_of_anisotropy_samples = samples.size();
+  if (samples.size() < std::size_t(anisotropy_groups) * 20) return;  // too few for its error
+  const double anisotropy = anisotropy_of(samples, 0, 1);
+  double sum = 0, sum_of_squares = 0;
+  for (std::size_t g = 0; g < std::size_t(anisotropy_groups); ++g) {
+    const double group = anisotropy_of(samples, g, anisotropy_groups);
+    sum += group;
+    sum_of_squares += group * group;
+  }
+  const double mean = sum / anisotropy_groups;
+  const double deviation =
+      std::sqrt(std::max(0.0, (sum_of_squares - anisotropy_groups * mean * mean) / (anisotropy_groups - 1)));
+  if (!std::isfinite(anisotropy) || !std::isfinite(deviation)) return;
+  estimates.noise_anisotropy = anisotropy;
+  estimates.noise_anisotropy_error = deviation / std::sqrt(double(anisotropy_groups));
+  estimates.is_noise_anisotropic =
+      anisotropy >
+      1 + std::max(anisotropy_least_effect, anisotropy_significance * estimates.noise_anisotropy_error);
+}
 
 /// measures `estimates.feature_scale` (see `Scan_estimates`), `estimates.noise` being set.
 void estimate_feature_scale(const Array_mesh& mesh, const Scan_estimate_settings& settings,
@@ -173,8 +385,16 @@ Scan_estimates estimate_scan(const Array_mesh& mesh, const Scan_estimate_setting
       residuals.end());
   estimates.number_of_samples = residuals.size();
   if (residuals.empty()) return estimates;
-  estimates.noise = quantile(residuals, 0.5) / l;
+  estimates.isotropic_noise = quantile(residuals, 0.5) / l;
+  estimates.noise = estimates.isotropic_noise;
   estimates.noise_p90 = quantile(residuals, 0.9) / l;
+  if (settings.anisotropy_samples > 0 && estimates.isotropic_noise > 0) {
+    measure_noise_anisotropy(mesh, settings, estimates);
+    if (estimates.is_noise_anisotropic) {
+      estimates.noise *= estimates.noise_anisotropy;
+      estimates.noise_p90 *= estimates.noise_anisotropy;
+    }
+  }
   if (settings.is_feature_scale_wanted) estimate_feature_scale(mesh, settings, estimates);
   return estimates;
 }

@@ -195,6 +195,10 @@ Mesh_statistics compute_mesh_statistics(Mesh& mesh) {
     settings.is_feature_scale_wanted = true;
     const Scan_estimates estimates = core::estimate_scan(flat, settings);
     statistics.noise = estimates.noise;
+    statistics.isotropic_noise = estimates.isotropic_noise;
+    statistics.noise_anisotropy = estimates.noise_anisotropy;
+    statistics.noise_anisotropy_error = estimates.noise_anisotropy_error;
+    statistics.is_noise_anisotropic = estimates.is_noise_anisotropic;
     statistics.feature_scale = estimates.feature_scale;
     statistics.feature_jet_radius = estimates.feature_jet_radius;
   }
@@ -269,7 +273,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Read_report, format, input_points, input_poly
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Mesh_statistics, vertices, faces, edges, border_edges, boundary_loops,
                                    connected_components, non_manifold_vertices, degenerate_faces,
                                    duplicate_faces, isolated_vertices, duplicate_points, bounding_box,
-                                   median_edge_length, noise, feature_scale, feature_jet_radius)
+                                   median_edge_length, noise, isotropic_noise, noise_anisotropy,
+                                   noise_anisotropy_error, is_noise_anisotropic, feature_scale,
+                                   feature_jet_radius)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Mesh_report, path, format, notes, soup, read, mesh, full_repair, problems)
 
 std::string write_mesh_report_json(const Mesh_report& report) {

@@ -788,7 +788,9 @@ split) and one line per repair made (empty when none was needed).)doc";
 constexpr const char* info_doc = R"doc(info(path)
 
 Returns what ``prominent info --json PATH`` prints, as a dict: the counts of the soup as stored and of the
-mesh read, the bounding box, the median edge length, the estimated noise, the relief's feature scale
+mesh read, the bounding box, the median edge length, the estimated noise (``mesh["noise"]`` in l; the
+2-ring fits' ``mesh["isotropic_noise"]``, times ``mesh["noise_anisotropy"]`` where
+``mesh["is_noise_anisotropic"]``), the relief's feature scale
 (``mesh["feature_scale"]`` in l, 0 when not measured, with ``mesh["feature_jet_radius"]``), the repairs and
 the problems.)doc";
 constexpr const char* curvature_doc =

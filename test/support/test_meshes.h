@@ -11,9 +11,11 @@
 
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace prominent::test {
@@ -114,6 +116,30 @@ inline Soup make_height_field(int n, double jitter, unsigned seed,
       add_quad(soup, a, a + 1, a + std::size_t(n) + 1, a + std::size_t(n), flip(rng));
     }
   return soup;
+}
+
+/// adds to the heights of an (n x n) `make_height_field` noise of `sigma` correlated along its rows (x)
+/// over `correlation` vertices, as a line scanner's (AR(1)), and independent across them.
+inline void add_scan_line_noise(Soup& soup, int n, double sigma, double correlation, unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal(0, 1);
+  const double rho = std::exp(-1 / correlation);
+  for (int j = 0; j < n; ++j) {
+    double deviate = normal(random);
+    for (int i = 0; i < n; ++i) {
+      if (i > 0) deviate = rho * deviate + std::sqrt(1 - rho * rho) * normal(random);
+      soup.points[std::size_t(j * n + i)].z() += sigma * deviate;
+    }
+  }
+}
+
+/// writes `soup` as an OFF file at `path`.
+inline void write_off(const Soup& soup, const std::string& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "OFF\n" << soup.points.size() << ' ' << soup.triangles.size() << " 0\n";
+  for (const auto& p : soup.points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  for (const auto& t : soup.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
 }
 
 /// the kernel of the points of `Mesh`.

@@ -290,6 +290,9 @@ struct Prominent_field_result {
   /// the scan's noise (`Scan_estimates::noise`, in l) when the scale was adaptive or the bend test asked for
   /// it, else -1
   double estimated_noise = -1;
+  /// the factor the noise's anisotropy multiplied that estimate by (`Scan_estimates::noise_anisotropy`
+  /// where `is_noise_anisotropic`; 1: none)
+  double noise_anisotropy = 1;
   /// the jets' radius the noise chose, in l; 0 when the jets used their rings (or a given radius)
   double adaptive_jet_radius = 0;
   /// the along-field smoothing of the prominent coloring the noise asks for, in l (0: none); the chain

@@ -16,14 +16,29 @@ namespace prominent {
 /// The estimates of `core::estimate_scan`.
 struct Scan_estimates {
   double median_edge_length = 0;  ///< l
-  /// the standard deviation of the noise along the surface normal, in units of l: the median over the
-  /// sampled vertices of the residual standard deviation of a quadric height fit to the vertex's 2-ring
-  /// (the median ignores features and outliers while they are fewer than half the vertices)
+  /// the standard deviation of the noise along the surface normal, in units of l: `isotropic_noise`,
+  /// times `noise_anisotropy` where that is significant (`is_noise_anisotropic`)
   double noise = 0;
-  /// the same residual's 90th percentile over the sampled vertices, in units of l: well above `noise` where
-  /// the relief has many sharp features or the noise is uneven
+  /// the same for the 90th percentile of the fits' residuals, in units of l: well above `noise` where the
+  /// relief has many sharp features or the noise is uneven
   double noise_p90 = 0;
+  /// the median over the sampled vertices of the residual standard deviation of a quadric height fit to
+  /// the vertex's 2-ring, in units of l (the median ignores features and outliers while they are fewer
+  /// than half the vertices). Right for noise independent from vertex to vertex; noise correlated along
+  /// one direction (scan lines) it reads low, since the quadric absorbs part of it.
+  double isotropic_noise = 0;
   std::size_t number_of_samples = 0;  ///< vertices fitted (at most `Scan_estimate_settings::samples`)
+  /// how much more the noise varies in the direction in which the scan around a vertex varies most than in
+  /// a direction of no preference: the square root of the ratio of the median variances, about the
+  /// vertices, of short height profiles in those directions (doc/method.md §13, "Noise correlated along
+  /// one direction"). About 1 for noise independent from vertex to vertex, on relief as on a plane; above
+  /// for noise correlated along scan lines. 1 where not measured.
+  double noise_anisotropy = 1;
+  double noise_anisotropy_error = 0;  ///< its standard error (from 10 interleaved groups of the samples)
+  /// whether `noise_anisotropy` exceeds 1 by more than 3 standard errors and more than 5 % (relief alone
+  /// reads up to 1.01), and so multiplies the noise
+  bool is_noise_anisotropic = false;
+  std::size_t number_of_anisotropy_samples = 0;  ///< vertices whose profiles entered `noise_anisotropy`
   /// the relief's feature scale, in units of l, when `Scan_estimate_settings::is_feature_scale_wanted`:
   /// the distance across the features over which their mean curvature keeps its sign, i.e. the first zero
   /// of the autocorrelation of the jets' mean curvature H along the direction of largest curvature
@@ -46,6 +61,9 @@ struct Scan_estimate_settings {
   std::size_t samples = 200000;
   /// number of threads; 0 lets TBB choose, 1 runs sequentially. Results do not depend on it.
   int threads = 0;
+  /// the vertices `Scan_estimates::noise_anisotropy` is measured at, evenly spread over the vertex order
+  /// (0: not measured, the noise is `isotropic_noise`); each reads 7 3-ring patches.
+  std::size_t anisotropy_samples = 2000;
   /// whether to measure `Scan_estimates::feature_scale` as well (jets at about
   /// `feature_samples` x (2 `feature_window` / `feature_step` + 1) vertices).
   bool is_feature_scale_wanted = false;

@@ -57,6 +57,10 @@ struct Mesh_statistics {
   Bounding_box bounding_box;
   double median_edge_length = 0;  ///< l, the mesh scale lengths are given in
   double noise = 0;               ///< the noise along the normals, in units of l (`Scan_estimates::noise`)
+  double isotropic_noise = 0;     ///< `Scan_estimates::isotropic_noise`
+  double noise_anisotropy = 1;    ///< `Scan_estimates::noise_anisotropy`, 1 where not measured
+  double noise_anisotropy_error = 0;  ///< `Scan_estimates::noise_anisotropy_error`
+  bool is_noise_anisotropic = false;  ///< `Scan_estimates::is_noise_anisotropic`
   /// the relief's feature scale in units of l, 0 when not measured (`Scan_estimates::feature_scale`)
   double feature_scale = 0;
   /// the radius of the jets it was measured with, in l; 0: 2 rings (`Scan_estimates::feature_jet_radius`)
