@@ -224,6 +224,9 @@ TEST(Cli, InfoReportsTheNoiseAnisotropyOfScanLines) {
   const nlohmann::json white_mesh = nlohmann::json::parse(white_run.out)["mesh"];
   EXPECT_FALSE(white_mesh["is_noise_anisotropic"].get<bool>());
   EXPECT_EQ(white_mesh["noise"].get<double>(), white_mesh["isotropic_noise"].get<double>());
+  const Cli_run white_text = directory.run("info " + quote(directory.file("white.off")));
+  ASSERT_EQ(white_text.exit_code, 0) << white_text.err;
+  EXPECT_NE(white_text.out.find("no more than relief alone reads"), std::string::npos) << white_text.out;
 }
 
 TEST(Cli, RefusesToOverwriteTheInput) {

@@ -109,6 +109,35 @@ TEST(ScanEstimates, NoiseCorrelatedAlongScanLinesIsReadAcrossThem) {
   EXPECT_EQ(estimates.noise, estimates.isotropic_noise);
 }
 
+// The anisotropy is a property of the surface: the partners are chosen by their angle, not by the order
+// the mesh stores its neighbours in, so flipping every face (which reverses each vertex's neighbours)
+// changes nothing but the rounding. A mesh too small for its standard error, or a scan below the quiet
+// level (where relief would read as anisotropy), is not measured.
+TEST(ScanEstimates, TheAnisotropyIsAPropertyOfTheSurfaceAndNeedsNoiseAndVertices) {
+  Soup soup = scan_line_height_field(0.3, 25, 8);
+  const prominent::Scan_estimates stored = prominent::core::estimate_scan(array_mesh_of(soup));
+  for (auto& t : soup.triangles) std::swap(t[1], t[2]);
+  const prominent::Scan_estimates flipped = prominent::core::estimate_scan(array_mesh_of(soup));
+  EXPECT_TRUE(stored.is_noise_anisotropic);
+  EXPECT_NEAR(flipped.noise_anisotropy, stored.noise_anisotropy, 1e-9);
+  EXPECT_EQ(flipped.is_noise_anisotropic, stored.is_noise_anisotropic);
+
+  Soup small = prominent::test::make_height_field(12, 0.2, 3, [](double, double) { return 0.0; });
+  prominent::test::add_scan_line_noise(small, 12, 0.3, 25, 3);
+  const prominent::Scan_estimates too_few = prominent::core::estimate_scan(array_mesh_of(small));
+  EXPECT_GT(too_few.isotropic_noise, 0.05);
+  EXPECT_LT(too_few.number_of_anisotropy_samples, 200u);
+  EXPECT_EQ(too_few.noise_anisotropy, 1);
+  EXPECT_EQ(too_few.noise_anisotropy_error, 0);
+  EXPECT_EQ(too_few.noise, too_few.isotropic_noise);
+
+  const prominent::Scan_estimates quiet =
+      prominent::core::estimate_scan(array_mesh_of(scan_line_height_field(0.02, 25, 8)));
+  EXPECT_LT(quiet.isotropic_noise, prominent::Noise_adapted_scales::quiet_noise);
+  EXPECT_EQ(quiet.number_of_anisotropy_samples, 0u);
+  EXPECT_EQ(quiet.noise, quiet.isotropic_noise);
+}
+
 TEST(ScanEstimates, TheAnisotropyDoesNotDependOnTheThreadsAndCanBeLeftOut) {
   const prominent::Array_mesh mesh = array_mesh_of(scan_line_height_field(0.3, 25, 6));
   prominent::Scan_estimate_settings settings;

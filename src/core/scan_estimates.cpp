@@ -64,20 +64,38 @@ Index nearest_by_descent(const Array_mesh& mesh, Index start, const Eigen::Vecto
 
 constexpr Index no_vertex = std::numeric_limits<Index>::max();
 
+/// returns `samples` vertices of the `n` (0: all) scattered over the vertex order by the golden ratio's
+/// multiples, in increasing order: unlike an even stride, they do not fall into one column of a scan
+/// stored row by row when the stride is a multiple of the row's length.
+std::vector<Index> scattered(std::size_t n, std::size_t samples) {
+  if (samples == 0 || samples >= n) return evenly_spread(n, 0);
+  constexpr double golden = 0.6180339887498949;
+  std::vector<Index> spread(samples);
+  for (std::size_t s = 0; s < samples; ++s) {
+    const double fraction = std::fmod(0.5 + double(s) * golden, 1.0);
+    spread[s] = Index(std::min(n - 1, static_cast<std::size_t>(fraction * double(n))));
+  }
+  std::sort(spread.begin(), spread.end());
+  spread.erase(std::unique(spread.begin(), spread.end()), spread.end());
+  return spread;
+}
+
 // The noise's anisotropy (doc/method.md §13, "Noise correlated along one direction"): the variance of
 // short height profiles through a vertex, in the direction in which the scan around it varies most,
 // against the variance in a direction of no preference.
-constexpr int profile_rings = 3;           // a profile patch: the vertex's 3-ring
-constexpr int partner_ring = 7;            // the partners that choose the direction: 7 edges away...
-constexpr int partner_sectors = 6;         // ... one per sector of the tangent plane around the vertex
-constexpr int profile_directions = 6;      // directions k pi / 6 of the tangent plane
-constexpr int strips_per_side = 2;         // 5 parallel strips across a direction...
-constexpr double strip_width = 0.8;        // ... each 0.8 l wide...
-constexpr double strip_half_length = 2.6;  // ... and 5.2 l long: a quadratic is fitted along each
-constexpr int anisotropy_groups = 10;      // the standard error: from 10 interleaved groups of the samples
+constexpr int profile_rings = 3;       // a profile patch: the vertex's 3-ring
+constexpr int partner_ring = 7;        // the partners that choose the direction: 7 edges away...
+constexpr int partner_sectors = 6;     // ... one per sector of the tangent plane around the vertex
+constexpr int profile_directions = 6;  // directions k pi / 6 of the tangent plane
+// 5 parallel strips across a direction, each 0.8 l wide and 4.2 l long (a 2-ring's extent): a quadratic is
+// fitted along each
+constexpr int strips_per_side = 2;
+constexpr double strip_width = 0.8;
+constexpr double strip_half_length = 2.1;
+constexpr int anisotropy_groups = 10;  // the standard error: from 10 interleaved groups of the samples
 // it applies where it exceeds 1 by 3 standard errors and by 5 %: on relief the partners choose the
-// direction across the features, whose profiles the quadratics fit less well, and noise independent from
-// vertex to vertex reads 0.99-1.01 with a standard error of 0.003-0.007 (20 000 vertices)
+// direction across the features, whose profiles the quadratics fit less well; noise independent from
+// vertex to vertex reads 0.99-1.02 on the validation families and the noisy real scans
 constexpr double anisotropy_significance = 3;
 constexpr double anisotropy_least_effect = 0.05;
 constexpr double pi = 3.14159265358979323846;
@@ -95,21 +113,21 @@ void make_profile_patch(const Array_mesh& mesh, const std::vector<Index>& ring, 
   patch.is_valid = false;
   patch.local.clear();
   if (ring.size() < internal::minimal_quadric_points) return;
+  // in units of l from the vertex, whatever the scan's scale and position
+  const Eigen::Vector3d& origin = mesh.points[ring.front()];
+  std::vector<Eigen::Vector3d>& offsets = patch.local;
+  for (Index j : ring) offsets.push_back((mesh.points[j] - origin) / l);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (Index j : ring) mean += mesh.points[j];
-  mean /= double(ring.size());
+  for (const Eigen::Vector3d& d : offsets) mean += d;
+  mean /= double(offsets.size());
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (Index j : ring) covariance += (mesh.points[j] - mean) * (mesh.points[j] - mean).transpose();
+  for (const Eigen::Vector3d& d : offsets) covariance += (d - mean) * (d - mean).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-  if (eigen.info() != Eigen::Success) return;
+  if (eigen.info() != Eigen::Success || !eigen.eigenvalues().allFinite()) return;
   patch.normal = eigen.eigenvectors().col(0);  // by increasing eigenvalue: the normal first
   patch.u = eigen.eigenvectors().col(1);
   patch.v = eigen.eigenvectors().col(2);
-  const Eigen::Vector3d& origin = mesh.points[ring.front()];
-  for (Index j : ring) {
-    const Eigen::Vector3d d = (mesh.points[j] - origin) / l;
-    patch.local.emplace_back(patch.normal.dot(d), patch.u.dot(d), patch.v.dot(d));
-  }
+  for (Eigen::Vector3d& d : offsets) d = Eigen::Vector3d(patch.normal.dot(d), patch.u.dot(d), patch.v.dot(d));
   patch.is_valid = true;
 }
 
@@ -127,9 +145,10 @@ double profile_variance(const Profile_patch& patch, double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
   for (const Eigen::Vector3d& q : patch.local) {
     const double along = c * q.y() + s * q.z(), across = -s * q.y() + c * q.z();
-    if (std::abs(along) > strip_half_length) continue;
+    // (written so that a NaN, or a point too far for lround, is left out)
+    if (!(std::abs(along) <= strip_half_length && std::abs(across) < (strips_per_side + 0.5) * strip_width))
+      continue;
     const long k = std::lround(across / strip_width);
-    if (std::abs(k) > strips_per_side) continue;
     const std::size_t strip = std::size_t(k + strips_per_side);
     const Eigen::Vector3d monomials(1, along, along * along);
     normal_matrices[strip] += monomials * monomials.transpose();
@@ -205,7 +224,7 @@ void measure_noise_anisotropy(const Array_mesh& mesh, const Scan_estimate_settin
                               Scan_estimates& estimates) {
   const std::size_t n = mesh.size();
   const double l = mesh.median_edge_length;
-  const std::vector<Index> sampled = evenly_spread(n, settings.anisotropy_samples);
+  const std::vector<Index> sampled = scattered(n, settings.anisotropy_samples);
   std::vector<Anisotropy_sample> samples(sampled.size());
   Thread_local<internal::Neighborhood_gatherer> gatherers([n] { return internal::Neighborhood_gatherer(n); });
   Thread_local<std::vector<Index>> rings([] { return std::vector<Index>(); });
@@ -225,13 +244,24 @@ void measure_noise_anisotropy(const Array_mesh& mesh, const Scan_estimate_settin
     // is one of no preference for noise independent from vertex to vertex
     std::vector<Index>& far = far_rings.local();
     const std::size_t begin = gatherer.gather_rings(mesh, i, partner_ring, far);
+    // in each sector, the vertex nearest in angle to its bisector (then the lower index): the choice
+    // depends on the geometry, not on the order the mesh stores its neighbours in
     std::array<Index, partner_sectors> partners;
+    std::array<double, partner_sectors> offsets;
     partners.fill(no_vertex);
+    offsets.fill(std::numeric_limits<double>::infinity());
+    const double sector_angle = 2 * pi / partner_sectors;
     for (std::size_t k = begin; k < far.size(); ++k) {
       const Eigen::Vector3d d = mesh.points[far[k]] - mesh.points[i];
       const double angle = std::atan2(d.dot(patch.v), d.dot(patch.u));
-      const int sector = std::clamp(int((angle + pi) / (2 * pi / partner_sectors)), 0, partner_sectors - 1);
-      if (partners[std::size_t(sector)] == no_vertex) partners[std::size_t(sector)] = far[k];
+      if (!std::isfinite(angle)) continue;
+      const int sector = std::clamp(int((angle + pi) / sector_angle), 0, partner_sectors - 1);
+      const double offset = std::abs(angle + pi - (sector + 0.5) * sector_angle);
+      const std::size_t t = std::size_t(sector);
+      if (offset < offsets[t] || (offset == offsets[t] && far[k] < partners[t])) {
+        offsets[t] = offset;
+        partners[t] = far[k];
+      }
     }
     Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
     bool is_chosen = false;
@@ -388,7 +418,9 @@ Scan_estimates estimate_scan(const Array_mesh& mesh, const Scan_estimate_setting
   estimates.isotropic_noise = quantile(residuals, 0.5) / l;
   estimates.noise = estimates.isotropic_noise;
   estimates.noise_p90 = quantile(residuals, 0.9) / l;
-  if (settings.anisotropy_samples > 0 && estimates.isotropic_noise > 0) {
+  // below the quiet level the profiles read the relief more than the noise (a corrugation of slope 0.4
+  // reads 1.34 under 0.01 l of noise), and such a scan is left as it is anyway
+  if (settings.anisotropy_samples > 0 && estimates.isotropic_noise >= Noise_adapted_scales::quiet_noise) {
     measure_noise_anisotropy(mesh, settings, estimates);
     if (estimates.is_noise_anisotropic) {
       estimates.noise *= estimates.noise_anisotropy;

@@ -31,12 +31,14 @@ struct Scan_estimates {
   /// how much more the noise varies in the direction in which the scan around a vertex varies most than in
   /// a direction of no preference: the square root of the ratio of the median variances, about the
   /// vertices, of short height profiles in those directions (doc/method.md §13, "Noise correlated along
-  /// one direction"). About 1 for noise independent from vertex to vertex, on relief as on a plane; above
-  /// for noise correlated along scan lines. 1 where not measured.
+  /// one direction"). About 1 for noise independent from vertex to vertex (0.99-1.02 on the validation
+  /// families and the noisy real scans; relief as fine as the noise can read more); above for noise
+  /// correlated along scan lines. 1 where not measured: below `Noise_adapted_scales::quiet_noise`, where
+  /// the profiles read the relief more than the noise, or with fewer than 200 usable samples.
   double noise_anisotropy = 1;
   double noise_anisotropy_error = 0;  ///< its standard error (from 10 interleaved groups of the samples)
-  /// whether `noise_anisotropy` exceeds 1 by more than 3 standard errors and more than 5 % (relief alone
-  /// reads up to 1.01), and so multiplies the noise
+  /// whether `noise_anisotropy` exceeds 1 by more than 3 standard errors and more than 5 %, and so
+  /// multiplies the noise
   bool is_noise_anisotropic = false;
   std::size_t number_of_anisotropy_samples = 0;  ///< vertices whose profiles entered `noise_anisotropy`
   /// the relief's feature scale, in units of l, when `Scan_estimate_settings::is_feature_scale_wanted`:
@@ -61,8 +63,8 @@ struct Scan_estimate_settings {
   std::size_t samples = 200000;
   /// number of threads; 0 lets TBB choose, 1 runs sequentially. Results do not depend on it.
   int threads = 0;
-  /// the vertices `Scan_estimates::noise_anisotropy` is measured at, evenly spread over the vertex order
-  /// (0: not measured, the noise is `isotropic_noise`); each reads 7 3-ring patches.
+  /// the vertices `Scan_estimates::noise_anisotropy` is measured at, scattered over the vertex order by the
+  /// golden ratio (0: not measured, the noise is `isotropic_noise`); each reads up to 7 3-ring patches.
   std::size_t anisotropy_samples = 2000;
   /// whether to measure `Scan_estimates::feature_scale` as well (jets at about
   /// `feature_samples` x (2 `feature_window` / `feature_step` + 1) vertices).
