@@ -130,12 +130,12 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     internal::Normal_filter filter(mesh, parameters);
     // one iteration: the normals of the current surface filtered once, then the surface fitted to them
     std::vector<Eigen::Vector3d> fitted = mesh.points;
+    internal::Vertex_fit_buffers fit_buffers;
     const auto step = [&] {
       filter.set_points(fitted);
       filter.iterate(1);
-      fitted =
-          internal::fit_vertices_to_normals(mesh, std::move(fitted), filter.normals(),
-                                            settings.vertex_iterations, is_constrained, settings.threads);
+      internal::fit_vertices_to_normals(mesh, fitted, filter.normals(), settings.vertex_iterations,
+                                        is_constrained, settings.threads, fit_buffers);
     };
     int iterations = 0;
     if (settings.normal_iterations == automatic_iterations && is_quiet) {

@@ -11,30 +11,6 @@ namespace prominent::internal {
 
 namespace {
 
-/// The per-face geometry the filter reads: centroids, areas, the feature direction across the features.
-struct Face_geometry {
-  std::vector<Eigen::Vector3d> centroids;
-  std::vector<double> areas;
-  std::vector<Eigen::Vector3d> normals;  ///< unit, or zero without area
-};
-
-Face_geometry face_geometry(const Array_mesh& mesh, const std::vector<Eigen::Vector3d>& points, int threads) {
-  const std::size_t m = mesh.triangles.size();
-  Face_geometry geometry;
-  geometry.centroids.resize(m);
-  geometry.areas.resize(m);
-  geometry.normals.resize(m);
-  parallel_for_each_index(m, threads, {}, [&](std::size_t f) {
-    const auto& t = mesh.triangles[f];
-    geometry.centroids[f] = (points[t[0]] + points[t[1]] + points[t[2]]) / 3;
-    const Eigen::Vector3d area_normal = face_area_normal(mesh, points, Index(f));
-    const double norm = area_normal.norm();
-    geometry.areas[f] = std::isfinite(norm) ? 0.5 * norm : 0.;
-    geometry.normals[f] = unit_or_zero(area_normal);
-  });
-  return geometry;
-}
-
 /// returns the unit direction across the features at face `f`: the mean of its vertices' line field
 /// (signs aligned to the first), projected into the face's plane; zero where there is none.
 Eigen::Vector3d face_direction(const Array_mesh& mesh, Index f,
@@ -49,10 +25,12 @@ Eigen::Vector3d face_direction(const Array_mesh& mesh, Index f,
 /// the smallest automatic range sigma (a difference of unit normals: about 0.06 degrees).
 constexpr double minimal_range_sigma = 1e-3;
 
-/// returns the median (the upper one of an even count) of `values`, which must not be empty.
-double median_of(std::vector<double> values) {
-  const auto middle = values.begin() + std::ptrdiff_t(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
+/// returns the median (the upper one of an even count) of `values`, which must not be empty, reordering
+/// `scratch` (a copy that reuses its memory from call to call).
+double median_of(const std::vector<double>& values, std::vector<double>& scratch) {
+  scratch.assign(values.begin(), values.end());
+  const auto middle = scratch.begin() + std::ptrdiff_t(scratch.size() / 2);
+  std::nth_element(scratch.begin(), middle, scratch.end());
   return *middle;
 }
 
@@ -97,10 +75,20 @@ Normal_filter::Normal_filter(const Array_mesh& mesh, const Normal_filter_paramet
 }
 
 void Normal_filter::set_points(const std::vector<Eigen::Vector3d>& points) {
-  Face_geometry geometry = face_geometry(mesh_, points, parameters_.threads);
-  centroids_ = std::move(geometry.centroids);
-  areas_ = std::move(geometry.areas);
-  normals_ = std::move(geometry.normals);
+  // in place: a 1M-vertex scan's three arrays are 112 MB, which fresh allocations at every iteration
+  // would fault in page by page again
+  const std::size_t m = mesh_.triangles.size();
+  centroids_.resize(m);
+  areas_.resize(m);
+  normals_.resize(m);
+  parallel_for_each_index(m, parameters_.threads, {}, [&](std::size_t f) {
+    const auto& t = mesh_.triangles[f];
+    centroids_[f] = (points[t[0]] + points[t[1]] + points[t[2]]) / 3;
+    const Eigen::Vector3d area_normal = face_area_normal(mesh_, points, Index(f));
+    const double norm = area_normal.norm();
+    areas_[f] = std::isfinite(norm) ? 0.5 * norm : 0.;
+    normals_[f] = unit_or_zero(area_normal);
+  });
 }
 
 void Normal_filter::iterate(int iterations) {
@@ -135,7 +123,7 @@ void Normal_filter::iterate(int iterations) {
       // a face whose most consistent patch still strays far more than the scan's typical one (the median)
       // has no consistent side, as on a ridge narrower than a patch: its own normal guides it
       if (parameters_.unguided_spread_factor > 0 && m > 0) {
-        const double bound = parameters_.unguided_spread_factor * median_of(best_spreads_);
+        const double bound = parameters_.unguided_spread_factor * median_of(best_spreads_, median_scratch_);
         parallel_for_each_index(m, parameters_.threads, {}, [&](std::size_t f) {
           if (best_spreads_[f] > bound) guidance_[f] = normals_[f];
         });
@@ -159,7 +147,8 @@ void Normal_filter::iterate(int iterations) {
         }
         typical_[f] = count > 0 ? sum / double(count) : 0;
       });
-      sigma = m > 0 ? std::max(minimal_range_sigma, parameters_.range_factor * std::sqrt(median_of(typical_)))
+      sigma = m > 0 ? std::max(minimal_range_sigma,
+                               parameters_.range_factor * std::sqrt(median_of(typical_, median_scratch_)))
                     : minimal_range_sigma;
     }
     range_sigmas_.push_back(sigma);
@@ -195,14 +184,17 @@ void Normal_filter::iterate(int iterations) {
   }
 }
 
-std::vector<Eigen::Vector3d> fit_vertices_to_normals(
-    const Array_mesh& mesh, std::vector<Eigen::Vector3d> points, const std::vector<Eigen::Vector3d>& normals,
-    int iterations, const std::vector<std::uint8_t>& is_constrained, int threads) {
+void fit_vertices_to_normals(const Array_mesh& mesh, std::vector<Eigen::Vector3d>& points,
+                             const std::vector<Eigen::Vector3d>& normals, int iterations,
+                             const std::vector<std::uint8_t>& is_constrained, int threads,
+                             Vertex_fit_buffers& buffers) {
   const std::size_t n = mesh.size(), m = mesh.triangles.size();
   // per face, the offset of its plane along its filtered normal: the normal times the centroid (one number
   // per face to read, not a centroid)
-  std::vector<Eigen::Vector3d> next = points;
-  std::vector<double> plane_offsets(m);
+  std::vector<Eigen::Vector3d>& next = buffers.next;
+  std::vector<double>& plane_offsets = buffers.plane_offsets;
+  next.resize(n);
+  plane_offsets.resize(m);
   for (int iteration = 0; iteration < iterations; ++iteration) {
     parallel_for_each_index(m, threads, {}, [&](std::size_t f) {
       const auto& t = mesh.triangles[f];
@@ -224,7 +216,6 @@ std::vector<Eigen::Vector3d> fit_vertices_to_normals(
     });
     points.swap(next);
   }
-  return points;
 }
 
 double normal_discrepancy(const Array_mesh& mesh, const std::vector<Eigen::Vector3d>& points,
@@ -241,7 +232,8 @@ double normal_discrepancy(const Array_mesh& mesh, const std::vector<Eigen::Vecto
   if (offsets.empty()) return 0;
   // winsorised at 3 robust deviations (1.4826 times the median): an outlier of the input, which the filter
   // moves far, counts as a vertex moved 3 deviations, not as one moved its whole distance
-  const double bound = 3 * 1.482602218505602 * median_of(offsets);
+  std::vector<double> scratch;
+  const double bound = 3 * 1.482602218505602 * median_of(offsets, scratch);
   double total = 0;
   for (double d : offsets) total += std::min(d, bound) * std::min(d, bound);
   return std::sqrt(total / double(offsets.size()));

@@ -68,17 +68,24 @@ class Normal_filter {
   const Array_mesh& mesh_;
   Normal_filter_parameters parameters_;
   std::vector<Eigen::Vector3d> centroids_, normals_, across_, guidance_, patch_means_, next_;
-  std::vector<double> areas_, along_sigma_, patch_spreads_, best_spreads_, typical_, range_sigmas_;
+  std::vector<double> areas_, along_sigma_, patch_spreads_, best_spreads_, typical_, range_sigmas_,
+      median_scratch_;
   std::vector<Index> offsets_, ring_;
   int iterations_ = 0;
 };
 
-/// returns the positions of the vertices of `mesh`, starting from `points`, after `iterations` iterations
-/// of the vertex update fitting the faces to `normals` (one unit normal per face); constrained vertices
-/// do not move.
-std::vector<Eigen::Vector3d> fit_vertices_to_normals(
-    const Array_mesh& mesh, std::vector<Eigen::Vector3d> points, const std::vector<Eigen::Vector3d>& normals,
-    int iterations, const std::vector<std::uint8_t>& is_constrained, int threads);
+/// The scratch of `fit_vertices_to_normals`, kept by the caller so that repeated fits reuse its memory.
+struct Vertex_fit_buffers {
+  std::vector<Eigen::Vector3d> next;
+  std::vector<double> plane_offsets;
+};
+
+/// moves the vertices of `mesh`, at `points`, through `iterations` iterations of the vertex update
+/// fitting the faces to `normals` (one unit normal per face); constrained vertices do not move.
+void fit_vertices_to_normals(const Array_mesh& mesh, std::vector<Eigen::Vector3d>& points,
+                             const std::vector<Eigen::Vector3d>& normals, int iterations,
+                             const std::vector<std::uint8_t>& is_constrained, int threads,
+                             Vertex_fit_buffers& buffers);
 
 /// returns the root mean square over the vertices of the distance from `points` to `reference` along the
 /// area-weighted vertex normals at `points` (the faces of `mesh`), skipping constrained vertices, each
