@@ -193,13 +193,12 @@ void print_summary(const Messages& messages, const Enhancement_result& result) {
   const double l = result.median_edge_length;
   const Bilateral_filter_result& bilateral = result.bilateral;
   if (result.scan.number_of_samples > 0)
-    messages.print(text(
-        "noise (estimated from ", result.scan.number_of_samples, " vertices): ", result.scan.noise, " l (",
-        result.scan.noise * l, ")",
-        result.scan.is_noise_anisotropic
-            ? text(": the 2-ring fits' ", result.scan.isotropic_noise, " l times ",
-                   result.scan.noise_anisotropy, ", the anisotropy of noise correlated along one direction")
-            : std::string()));
+    messages.print(
+        text("noise (estimated from ", result.scan.number_of_samples, " vertices): ", result.scan.noise,
+             " l (", result.scan.noise * l, ")",
+             result.scan.is_noise_anisotropic
+                 ? ": " + noise_anisotropy_note(result.scan.isotropic_noise, result.scan.noise_anisotropy)
+                 : std::string()));
   if (result.scan.number_of_feature_samples > 0 || result.scan.feature_scale > 0)
     messages.print(result.scan.feature_scale > 0
                        ? text("feature scale (estimated): ", result.scan.feature_scale, " l (",

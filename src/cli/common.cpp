@@ -279,6 +279,11 @@ CLI::Validator length_validator() {
       "LENGTH", "length");
 }
 
+std::string noise_anisotropy_note(double isotropic_noise, double anisotropy) {
+  return text("the 2-ring fits' ", isotropic_noise, " l times ", anisotropy,
+              ", the anisotropy of noise correlated along one direction");
+}
+
 std::string describe_length(const Length& length, double l) {
   std::ostringstream out;
   out.precision(6);

@@ -238,6 +238,10 @@ std::string text(const Values&... values) {
   return out.str();
 }
 
+/// returns the words saying that an estimated noise is the 2-ring fits' `isotropic_noise` (in l) times
+/// `anisotropy`, that of noise correlated along one direction (`Scan_estimates`).
+std::string noise_anisotropy_note(double isotropic_noise, double anisotropy);
+
 /// What every mesh subcommand starts with: its output path checked against its input (one of
 /// `extensions`, not the input itself), its messages on stderr and its thread limit.
 class Mesh_job {

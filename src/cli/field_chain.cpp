@@ -107,8 +107,9 @@ void print_field_parameters(const Messages& messages, const Field_settings& sett
          << result.estimated_noise << " l";
   }
   if (result.estimated_noise >= 0 && result.noise_anisotropy > 1)
-    line << " (the 2-ring fits' reading times " << result.noise_anisotropy
-         << ", the anisotropy of noise correlated along one direction)";
+    line << " ("
+         << noise_anisotropy_note(result.estimated_noise / result.noise_anisotropy, result.noise_anisotropy)
+         << ")";
   messages.print(line.str());
   if (result.scale_agreement >= 0) {
     line.str("");

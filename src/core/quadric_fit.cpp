@@ -34,17 +34,24 @@ Eigen::Vector3d Height_quadric::projected(const Eigen::Vector3d& p) const {
   return p - offset(p) * axes.col(0);
 }
 
+bool principal_axes(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& mean,
+                    Eigen::Matrix3d& axes) {
+  mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= double(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) covariance += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  axes = eigen.eigenvectors();
+  return eigen.info() == Eigen::Success && eigen.eigenvalues().allFinite();
+}
+
 Height_quadric fit_height_quadric(const std::vector<Eigen::Vector3d>& points) {
   Height_quadric fit;
   fit.residual = std::numeric_limits<double>::quiet_NaN();
   const std::size_t n = points.size();
   if (n < minimal_quadric_points) return fit;
-  for (const auto& p : points) fit.mean += p;
-  fit.mean /= double(n);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) covariance += (p - fit.mean) * (p - fit.mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-  fit.axes = eigen.eigenvectors();  // columns by increasing eigenvalue: the normal first
+  principal_axes(points, fit.mean, fit.axes);  // unchecked: non-finite points give a non-finite residual
   for (const auto& p : points) fit.scale = std::max(fit.scale, (p - fit.mean).norm());
   if (!(fit.scale > 0)) return fit;
   Eigen::Matrix<double, 6, 6> normal_matrix = Eigen::Matrix<double, 6, 6>::Zero();

@@ -31,6 +31,10 @@ struct Height_quadric {
   Eigen::Vector3d projected(const Eigen::Vector3d& p) const;
 };
 
+/// sets `mean` to the mean of `points` (not empty) and `axes` to their principal axes, the columns by
+/// increasing variance (the normal of a surface patch first); returns whether the eigensolver succeeded.
+bool principal_axes(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& mean, Eigen::Matrix3d& axes);
+
 /// the fewest points a quadric is fitted to (it has 6 coefficients).
 constexpr std::size_t minimal_quadric_points = 10;
 

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include <prominent/core/scan_estimates.h>
 
+#include <prominent/core/constants.h>
 #include <prominent/core/differential_quantities.h>
 
 #include "core/neighborhood.h"
@@ -8,7 +9,6 @@
 #include "core/quadric_fit.h"
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
@@ -98,7 +98,6 @@ constexpr int anisotropy_groups = 10;  // the standard error: from 10 interleave
 // vertex to vertex reads 0.99-1.02 on the validation families and the noisy real scans
 constexpr double anisotropy_significance = 3;
 constexpr double anisotropy_least_effect = 0.05;
-constexpr double pi = 3.14159265358979323846;
 
 /// a vertex's 3-ring in its principal frame: each point's height along the normal and its tangent
 /// coordinates u, v, from the vertex, in units of l.
@@ -117,16 +116,12 @@ void make_profile_patch(const Array_mesh& mesh, const std::vector<Index>& ring, 
   const Eigen::Vector3d& origin = mesh.points[ring.front()];
   std::vector<Eigen::Vector3d>& offsets = patch.local;
   for (Index j : ring) offsets.push_back((mesh.points[j] - origin) / l);
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& d : offsets) mean += d;
-  mean /= double(offsets.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& d : offsets) covariance += (d - mean) * (d - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-  if (eigen.info() != Eigen::Success || !eigen.eigenvalues().allFinite()) return;
-  patch.normal = eigen.eigenvectors().col(0);  // by increasing eigenvalue: the normal first
-  patch.u = eigen.eigenvectors().col(1);
-  patch.v = eigen.eigenvectors().col(2);
+  Eigen::Vector3d mean;
+  Eigen::Matrix3d axes;
+  if (!internal::principal_axes(offsets, mean, axes)) return;
+  patch.normal = axes.col(0);
+  patch.u = axes.col(1);
+  patch.v = axes.col(2);
   for (Eigen::Vector3d& d : offsets) d = Eigen::Vector3d(patch.normal.dot(d), patch.u.dot(d), patch.v.dot(d));
   patch.is_valid = true;
 }
