@@ -1,6 +1,6 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of smooth_along_field.h: constants stay, a profile across the field keeps its shape, and noise along
-// the feature lines is averaged out.
+// the feature lines is averaged out, along straight and along bent feature lines.
 
 #include <prominent/smooth_along_field.h>
 
@@ -11,6 +11,7 @@
 #include <CGAL/property_map.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -67,6 +68,32 @@ TEST(SmoothAlongField, KeepsTheProfileAcrossAndAveragesNoiseAlong) {
   }
   EXPECT_LT(std::sqrt(after / count), 0.5 * std::sqrt(before / count)) << "noise along the lines averaged";
   EXPECT_LT(std::sqrt(after / count), 0.1) << "the profile across is not blurred";
+}
+
+TEST(SmoothAlongField, FollowsFeatureLinesThatBend) {
+  // circular feature lines of radius 3 to 7 (the field radial), a sharp profile across them: a window that
+  // went straight along the tangent would reach 1.3 units across at 4 units along, and blur the profile
+  Plane_case c;
+  std::vector<double> clean;
+  for (auto v : c.mesh.vertices()) {
+    const auto& p = c.mesh.point(v);
+    const double r = std::hypot(p.x(), p.y());
+    c.across[v.idx()] = r > 1e-9 ? Kernel::Vector_3(p.x() / r, p.y() / r, 0) : Kernel::Vector_3(0, 0, 0);
+    clean.push_back(std::tanh((r - 5) / 0.5));
+  }
+  const auto smoothed = c.smooth(clean, 2.0, 0.25);
+  double error = 0, largest = 0;
+  std::size_t count = 0;
+  for (auto v : c.mesh.vertices()) {
+    const auto& p = c.mesh.point(v);
+    const double r = std::hypot(p.x(), p.y());
+    if (r < 3 || r > 7) continue;
+    const double e = smoothed[v.idx()] - clean[v.idx()];
+    error += e * e, largest = std::max(largest, std::abs(e));
+    ++count;
+  }
+  EXPECT_LT(std::sqrt(error / count), 0.05) << "the profile across bent lines is not blurred";
+  EXPECT_LT(largest, 0.15);
 }
 
 }  // namespace

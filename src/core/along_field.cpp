@@ -12,6 +12,19 @@
 
 namespace prominent::core {
 
+namespace {
+
+/// the unit mean of the line directions `s` and `t` (t's sign matched to s's; t zero: s alone) in the
+/// tangent plane of `normal`; `s` where that degenerates.
+Eigen::Vector3d across_of(const Eigen::Vector3d& s, const Eigen::Vector3d& t, const Eigen::Vector3d& normal) {
+  Eigen::Vector3d mean = t.dot(s) < 0 ? Eigen::Vector3d(s - t) : Eigen::Vector3d(s + t);
+  mean -= mean.dot(normal) * normal;
+  const double norm = mean.norm();
+  return norm > 1e-9 ? Eigen::Vector3d(mean / norm) : s;
+}
+
+}  // namespace
+
 void average_along_directions(const Array_mesh& mesh, const std::vector<const std::vector<double>*>& values,
                               const std::vector<Eigen::Vector3d>& across,
                               const std::vector<Eigen::Vector3d>& normals, double sigma_along,
@@ -30,8 +43,8 @@ void average_along_directions(const Array_mesh& mesh, const std::vector<const st
     const std::size_t i = at.empty() ? index : std::size_t(at[index]);
     for (std::size_t k = 0; k < m; ++k) (*out[k])[i] = (*values[k])[i];
     const Eigen::Vector3d& s = across[i];
-    if (s.isZero() || normals[i].isZero()) return;
-    const Eigen::Vector3d along = normals[i].cross(s).normalized();
+    const Eigen::Vector3d& normal = normals[i];
+    if (s.isZero() || normal.isZero()) return;
     std::vector<Index>& neighbors = neighborhoods.local();
     gatherers.local().gather_ball(mesh, Index(i), reach * sigma_along, neighbors);
     std::vector<double>& sum = sums.local();
@@ -39,7 +52,10 @@ void average_along_directions(const Array_mesh& mesh, const std::vector<const st
     double weights = 0;
     for (Index q : neighbors) {
       const Eigen::Vector3d d = mesh.points[q] - mesh.points[i];
-      const double a = d.dot(along), c = d.dot(s);
+      // the offsets in the frame of the mean of s_p and s_q, which follows a feature line that bends:
+      // the chord between two points of a circle is perpendicular to the mean of their radii
+      const Eigen::Vector3d mean = across_of(s, across[q], normal);
+      const double a = d.dot(normal.cross(mean)), c = d.dot(mean);
       const double w = std::exp(-(a * a * along_weight + c * c * across_weight));
       for (std::size_t k = 0; k < m; ++k) sum[k] += w * (*values[k])[q];
       weights += w;

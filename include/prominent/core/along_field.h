@@ -30,10 +30,12 @@ struct Along_field_settings {
 namespace core {
 
 /// writes to `out` the `values` averaged with the weights exp(-a^2 / 2 sigma_along^2 - c^2 / 2
-/// sigma_across^2), where c = <q - p, s_p> is the offset of a neighbour q across the feature and
-/// a = <q - p, n_p x s_p> the offset along it, over the vertices reached from p through vertices within
-/// `reach` sigma_along of p. `across[i]` (s_p) and `normals[i]` are unit vectors; a vertex where either is
-/// zero keeps its value. Lengths in mesh units.
+/// sigma_across^2), where c = <q - p, m> is the offset of a neighbour q across the feature and
+/// a = <q - p, n_p x m> the offset along it, over the vertices reached from p through vertices within
+/// `reach` sigma_along of p. m is the mean of the line directions s_p and s_q in p's tangent plane, so that
+/// the window bends with a feature line that bends (q on the same circle as p has c = 0; s_p where s_q is
+/// zero). `across[i]` (s_p) and `normals[i]` are unit vectors; a vertex where either is zero keeps its
+/// value. Lengths in mesh units.
 void average_along_directions(const Array_mesh& mesh, const std::vector<double>& values,
                               const std::vector<Eigen::Vector3d>& across,
                               const std::vector<Eigen::Vector3d>& normals, double sigma_along,
