@@ -17,10 +17,11 @@
 namespace prominent {
 
 /// writes to `smoothed_map` the scalars of `scalar_map` averaged with the weights
-/// exp(-a^2 / 2 sigma_along^2 - c^2 / 2 sigma_across^2), where c = <q - p, s_p> is the offset of a
-/// neighbour q across the feature (s_p from `direction_map`) and a = <q - p, n_p x s_p> along it; neighbours
-/// are the vertices reached by connectivity within 3 sigma_along. A vertex with a zero direction keeps its
-/// value.
+/// exp(-a^2 / 2 sigma_along^2 - c^2 / 2 sigma_across^2), where c = <q - p, m> is the offset of a
+/// neighbour q across the feature and a = <q - p, n_p x m> along it, m the mean of the directions s_p and
+/// s_q (from `direction_map`) in p's tangent plane, so that the window bends with a feature line that
+/// bends; neighbours are the vertices reached by connectivity within 3 sigma_along. A vertex with a zero
+/// direction keeps its value.
 /// \tparam TriangleMesh a model of `FaceListGraph`; triangles only
 /// \tparam VertexScalarMap a readable vertex property map of numbers
 /// \tparam VertexVectorMap a readable vertex property map of unit tangent vectors (`Vector_3`), e.g. the
