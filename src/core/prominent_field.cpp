@@ -89,6 +89,16 @@ double disattenuated_correlation(const std::vector<double>& a, const std::vector
   return ab / std::sqrt(signal_a * signal_b);
 }
 
+/// sets the scan's estimated noise in `result` (`estimated_noise`, and `noise_anisotropy` where it
+/// applied).
+void estimate_noise(const Array_mesh& mesh, int threads, Prominent_field_result& result) {
+  Scan_estimate_settings scan;
+  scan.threads = threads;
+  const Scan_estimates estimates = estimate_scan(mesh, scan);
+  result.estimated_noise = estimates.noise;
+  if (estimates.is_noise_anisotropic) result.noise_anisotropy = estimates.noise_anisotropy;
+}
+
 /// the scale test reads every vertex of a mesh up to this size, and on a larger one this many vertices in
 /// `scale_test_patches` patches of nearby vertices spread over the vertex order (and the vertices their
 /// averages reach): its statistics need a sample, not every vertex, and the 2-ring jets of a million
@@ -141,11 +151,7 @@ Field_values compute_prominent_field(const Array_mesh& mesh, const Field_setting
 
   Differential_quantities_settings jets = settings.jets;
   if (settings.is_scale_adaptive && !(jets.radius.value > 0)) {
-    Scan_estimate_settings scan;
-    scan.threads = settings.threads;
-    const Scan_estimates estimates = estimate_scan(mesh, scan);
-    result.estimated_noise = estimates.noise;
-    if (estimates.is_noise_anisotropic) result.noise_anisotropy = estimates.noise_anisotropy;
+    estimate_noise(mesh, settings.threads, result);
     const Noise_adapted_scales scales = noise_adapted_scales(result.estimated_noise);
     result.adaptive_jet_radius = scales.jet_radius;
     result.adaptive_smoothing = scales.smoothing_along;
@@ -186,13 +192,8 @@ Field_values compute_prominent_field(const Array_mesh& mesh, const Field_setting
   rule.literal_residual = settings.literal_edge_threshold > 0;
   rule.literal_residual_threshold = settings.literal_edge_threshold / l;
   if ((settings.bend_noise_factor > 0 || settings.strength_noise_factor > 0) &&
-      result.estimated_noise < 0) {  // not estimated for the jets
-    Scan_estimate_settings scan;
-    scan.threads = settings.threads;
-    const Scan_estimates estimates = estimate_scan(mesh, scan);
-    result.estimated_noise = estimates.noise;
-    if (estimates.is_noise_anisotropic) result.noise_anisotropy = estimates.noise_anisotropy;
-  }
+      result.estimated_noise < 0)  // not estimated for the jets
+    estimate_noise(mesh, settings.threads, result);
   rule.bend_threshold =
       std::max(settings.bend_threshold.resolve(l),
                settings.bend_noise_factor > 0 ? settings.bend_noise_factor * result.estimated_noise * l : 0.);
