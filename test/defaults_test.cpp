@@ -112,6 +112,7 @@ std::map<std::string, Code_default> code_defaults() {
       {"Enhance_settings::normal_unguided_spread_factor", of(enhance.normal_unguided_spread_factor)},
       {"Enhance_settings::normal_discrepancy", of(enhance.normal_discrepancy)},
       {"Enhance_settings::outlier_threshold", of(enhance.outlier_threshold)},
+      {"Enhance_settings::plane_flatness", of(enhance.plane_flatness)},
       {"Along_field_settings::sigma_along", of(along.sigma_along)},
       {"Along_field_settings::sigma_across", of(along.sigma_across)},
       {"Coloring_settings::lambda", of(coloring.lambda)},

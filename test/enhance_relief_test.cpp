@@ -5,6 +5,7 @@
 #include <prominent/internal/mesh_scale.h>
 
 #include "core/checked_moves.h"
+#include "core/planar_regions.h"
 #include "support/test_meshes.h"
 
 #include <synthetic/synthetic_relief.h>
@@ -17,6 +18,7 @@
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -395,7 +397,9 @@ TEST(NormalFilter, TheAutomaticRangeSigmaFollowsTheScan) {
   };
   const auto roof = [](double x, double) { return -std::abs(x); };
   const auto bumps = [](double x, double y) { return 0.06 * std::sin(9 * x) * std::cos(11 * y); };
-  const auto isotropic = np::filter_kind(prominent::Bilateral_filter_kind::normals).normal_along_factor(1);
+  // (without the plane step, which would put the roof's two planes onto their planes whatever the sigma)
+  const auto isotropic =
+      np::filter_kind(prominent::Bilateral_filter_kind::normals).normal_along_factor(1).plane_flatness(0);
   Mesh roof_auto = noisy(roof), roof_fixed = noisy(roof), bumpy = noisy(bumps);
   const auto on_roof = prominent::enhance_relief(roof_auto, isotropic);
   const auto fixed = prominent::enhance_relief(roof_fixed, isotropic.normal_range_sigma(0.35));
@@ -810,6 +814,117 @@ TEST(EnhanceRelief, SparseOutliersAreMovedOntoTheSurfaceBeforeTheFilter) {
            [](double x, double y) { return -std::abs(x) - std::abs(y); }}) {
     Mesh roof = noisy_height_field(height, 50, 0.15, 5);
     EXPECT_EQ(prominent::enhance_relief(roof, np::number_of_threads(2)).number_of_outliers, 0u);
+  }
+}
+
+/// the mean angle (degrees) between the normals of neighbouring faces of `mesh` over the edges whose two
+/// faces' vertices all lie more than `margin` from the relief's motif (the flat ground).
+double ground_roughness(const Mesh& mesh, const prominent::synthetic::Relief& relief, double margin) {
+  double sum = 0;
+  std::size_t count = 0;
+  const auto is_ground = [&](Mesh::Face_index f) {
+    for (Vertex v : mesh.vertices_around_face(mesh.halfedge(f)))
+      if (std::abs(relief.signed_distances[std::size_t(v)]) < margin) return false;
+    return true;
+  };
+  const auto point_of = [&](Vertex v) { return to_eigen(mesh.point(v)); };
+  for (auto e : mesh.edges()) {
+    if (mesh.is_border(e)) continue;
+    const auto f = mesh.face(mesh.halfedge(e)), g = mesh.face(mesh.opposite(mesh.halfedge(e)));
+    if (!is_ground(f) || !is_ground(g)) continue;
+    sum +=
+        std::acos(std::clamp(face_normal(mesh, f, point_of).dot(face_normal(mesh, g, point_of)), -1., 1.)) *
+        degrees_per_radian;
+    ++count;
+  }
+  return count > 0 ? sum / double(count) : 0;
+}
+
+TEST(EnhanceRelief, PlanarRegionsArePutOntoTheirPlane) {
+  // a raised relief on a plane with 0.3 l of noise: the flat ground, which the normal filter leaves wavy,
+  // is put onto its plane (at 20 000 vertices 3.66 -> 2.96 degrees of normal error)
+  const auto relief = prominent::synthetic::generate_relief(
+      prominent::synthetic::validation_family("plane_raised_tanh", 8000, 0.3, 1));
+  Mesh with = relief_mesh(relief, relief.input_positions), without = with;
+  const auto result = prominent::enhance_relief(with, np::number_of_threads(2));
+  const auto off = prominent::enhance_relief(without, np::number_of_threads(2).plane_flatness(0));
+  EXPECT_GE(result.number_of_planes, 1u);
+  EXPECT_GT(double(result.number_of_plane_vertices), 0.3 * double(relief.number_of_vertices()));
+  EXPECT_EQ(off.number_of_planes, 0u);
+  EXPECT_EQ(off.number_of_plane_vertices, 0u);
+  const double error = mean_normal_error(with, relief.clean_positions),
+               error_without = mean_normal_error(without, relief.clean_positions);
+  EXPECT_LT(error, 0.9 * error_without) << error << " against " << error_without << " degrees";
+  const double margin = 8 * relief.grid_spacing;
+  const double roughness = ground_roughness(with, relief, margin),
+               roughness_without = ground_roughness(without, relief, margin);
+  EXPECT_LT(roughness, 0.25 * roughness_without) << roughness << " against " << roughness_without;
+  EXPECT_EQ(count_flipped(with, relief.clean_positions), 0u);
+}
+
+TEST(EnhanceRelief, ACurvedBaseIsNotFaceted) {
+  // on a cylinder and a sphere the regions grown on the filtered surface are curved in the input, and the
+  // test on the input leaves them: nothing moves
+  for (const char* family : {"cylinder_raised_rounded", "sphere_incised_tanh"}) {
+    const auto relief =
+        prominent::synthetic::generate_relief(prominent::synthetic::validation_family(family, 8000, 0.3, 1));
+    Mesh mesh = relief_mesh(relief, relief.input_positions), off = mesh;
+    const auto result = prominent::enhance_relief(mesh, np::number_of_threads(2));
+    EXPECT_EQ(result.number_of_planes, 0u) << family;
+    EXPECT_EQ(result.number_of_plane_vertices, 0u) << family;
+    prominent::enhance_relief(off, np::number_of_threads(2).plane_flatness(0));
+    EXPECT_EQ(positions(mesh), positions(off)) << family;
+  }
+}
+
+TEST(PlanarRegions, APlaneIsFlattenedAndAStripOfACylinderIsNot) {
+  // the plane step alone, given a perfect filter (the clean surface) and the noisy input (0.5 l). On a
+  // plane the region covers the grid and its inside lands on the plane. On a cylinder of radius 40 l the
+  // regions grow as strips along the axis, whose input departs from a plane by less than the noise in
+  // height (a strip 5 l wide: 0.08 l), but the plane would turn the normals at its sides by up to 4
+  // degrees where the filtered ones stray 1-2 on average: the angle test leaves them.
+  constexpr int cells = 60;
+  constexpr double h = 2.0 / cells, noise = 0.5;
+  for (const double radius : {0.0, 40 * h}) {
+    const auto surface = [&](double u, double v) {
+      return radius > 0 ? Vector3d(radius * std::sin(u / radius), v, radius * std::cos(u / radius) - radius)
+                        : Vector3d(u, v, 0);
+    };
+    const auto patch = prominent::test::make_patch(surface, -1, 1, -1, 1, cells, 0.2, 11);
+    std::vector<std::array<prominent::Index, 3>> triangles;
+    for (const auto& t : patch.triangles)
+      triangles.push_back({prominent::Index(t[0]), prominent::Index(t[1]), prominent::Index(t[2])});
+    const prominent::Array_mesh clean = prominent::make_array_mesh(patch.points, triangles);
+    std::vector<Vector3d> input = clean.points, points = clean.points;
+    std::mt19937 random(5);
+    std::normal_distribution<double> deviate(0, noise * clean.median_edge_length);
+    for (std::size_t i = 0; i < input.size(); ++i)
+      input[i] += deviate(random) * prominent::area_weighted_vertex_normal(clean, prominent::Index(i));
+    // the filtered surface: the clean one with a waviness of up to 2 degrees, as a filter leaves it
+    for (auto& p : points) p.z() += 0.1 * h * std::sin(p.x() / (3 * h)) * std::cos(p.y() / (4 * h));
+    prominent::internal::Plane_snap_parameters parameters;
+    parameters.noise = noise * clean.median_edge_length;
+    const std::vector<std::uint8_t> free(clean.size(), 0);
+    const auto result = prominent::internal::snap_planar_regions(clean, points, input, free, parameters);
+    if (radius == 0) {
+      EXPECT_EQ(result.number_of_regions, 1u);
+      EXPECT_GT(double(result.number_of_snapped), 0.8 * double(clean.size()));
+      // one region without a border inside the mesh: every vertex lands on its plane
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& p : points) mean += p / double(points.size());
+      Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+      for (const auto& p : points) covariance += (p - mean) * (p - mean).transpose();
+      const Eigen::Vector3d normal =
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
+      double largest = 0;
+      for (const auto& p : points) largest = std::max(largest, std::abs((p - mean).dot(normal)));
+      EXPECT_LT(largest, 1e-9 * h);
+      EXPECT_GT(std::abs(normal.z()), std::cos(0.1 * M_PI / 180));
+    } else {
+      EXPECT_GT(result.number_of_rejected, 0u);
+      EXPECT_EQ(result.number_of_regions, 0u);
+      EXPECT_EQ(result.number_of_snapped, 0u);
+    }
   }
 }
 

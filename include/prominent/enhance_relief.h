@@ -48,6 +48,7 @@ Enhance_settings enhance_settings(const NamedParameters& np) {
   internal::override_from(np, internal_np::normal_unguided_spread_factor, s.normal_unguided_spread_factor);
   internal::override_from(np, internal_np::normal_discrepancy, s.normal_discrepancy);
   internal::override_from(np, internal_np::outlier_threshold, s.outlier_threshold);
+  internal::override_from(np, internal_np::plane_flatness, s.plane_flatness);
   internal::override_from(np, internal_np::tangential_iterations, s.tangential_iterations);
   internal::override_from(np, internal_np::flow_on_features_only, s.is_flow_on_features_only);
   internal::override_from(np, internal_np::number_of_threads, s.threads);

@@ -78,6 +78,7 @@
   X(normal_along_factor) /* see `Enhance_settings::normal_along_factor` */ \
   X(normal_discrepancy) /* see `Enhance_settings::normal_discrepancy` */ \
   X(outlier_threshold) /* see `Enhance_settings::outlier_threshold` */ \
+  X(plane_flatness) /* see `Enhance_settings::plane_flatness` */ \
   X(flow_on_features_only) /* see `Enhance_settings::is_flow_on_features_only` */ \
   X(tangential_iterations) /* see `Enhance_settings::tangential_iterations` */ \
   /* coloring and curves block (compute_coloring.h, smooth_along_field.h, extract_curves.h) */ \

@@ -155,6 +155,9 @@ void print_parameters(const Messages& messages, const Enhance_settings& settings
     if (settings.normal_along_factor > 1)
       line << ", " << settings.normal_along_factor << " times wider along the features";
     line << "; " << settings.vertex_iterations << " vertex iterations";
+    if (settings.plane_flatness > 0)
+      line << "; then planar regions onto their plane where the input departs from it by under "
+           << settings.plane_flatness << " x the estimated noise";
     messages.print(line.str());
   } else if (bilateral_iterations > 0) {
     line.str("");
@@ -219,6 +222,10 @@ void print_summary(const Messages& messages, const Enhancement_result& result) {
     messages.print(text("bilateral: ", bilateral.iterations, " iterations, ", bilateral.mean_neighbors,
                         " neighbours per vertex, largest move ", bilateral.largest_move / l, " l, ",
                         bilateral.number_of_held_back, " vertices held back"));
+  if (result.number_of_planes > 0 || result.number_of_curved_regions > 0)
+    messages.print(text("planar regions: ", result.number_of_planes, " put onto their plane (",
+                        result.number_of_plane_vertices, " vertices moved), ",
+                        result.number_of_curved_regions, " found curved by the input and left"));
   const Curvature_flow_result& flow = result.flow;
   if (flow.stop_reason != Flow_stop_reason::not_run)
     messages.print(text("flow: ", flow.iterations,
@@ -369,6 +376,11 @@ Command add_enhance_command(CLI::App& app) {
                           "noise deviations off the quadric through its 2-ring (itself left out), which "
                           "the quadric fits, is an outlier moved onto it; 0: none",
                           0.0, 1000.0);
+        add_number_option(command, "--plane-flatness", settings.plane_flatness,
+                          "with --filter normals: regions of the filtered surface within 8 degrees of a "
+                          "plane, whose input departs from it by less than this many estimated noise "
+                          "deviations, are put onto it; 0: none",
+                          0.0, 100.0);
         command.add_flag("--flow-on-features", settings.is_flow_on_features_only,
                          "the flow moves only the vertices the field finds on a feature (beta > 1/2)");
         add_number_option(

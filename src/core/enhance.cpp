@@ -4,6 +4,7 @@
 #include "core/checked_moves.h"
 #include "core/normal_filter.h"
 #include "core/outliers.h"
+#include "core/planar_regions.h"
 #include "core/relief_enhancer.h"
 
 #include <prominent/core/prominent_field.h>
@@ -85,10 +86,12 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
                                          !(settings.normal_range_sigma > 0) &&
                                          !(settings.normal_range_factor > 0);
   const bool is_outlier_step = settings.outlier_threshold > 0 && settings.bilateral_iterations != 0;
+  const bool is_plane_step =
+      is_normal_filter && settings.plane_flatness > 0 && settings.bilateral_iterations != 0;
   if ((settings.tangential_iterations == automatic_iterations && settings.bilateral_iterations != 0) ||
       settings.bilateral_iterations == automatic_iterations ||
       (is_normal_filter && settings.normal_iterations == automatic_iterations) || is_range_factor_automatic ||
-      is_outlier_step) {
+      is_outlier_step || is_plane_step) {
     Scan_estimate_settings scan_settings;
     scan_settings.threads = settings.threads;
     scan_settings.is_feature_scale_wanted = is_range_factor_automatic;
@@ -163,6 +166,17 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
       }
     } else {
       for (iterations = 0; iterations < settings.normal_iterations; ++iterations) step();
+    }
+    // planar regions onto their planes, tested on the scan before the filter (mesh.points)
+    if (is_plane_step && iterations > 0) {
+      internal::Plane_snap_parameters planes;
+      planes.noise = result.scan.noise * l;
+      planes.flatness = settings.plane_flatness;
+      const internal::Plane_snap_result snapped =
+          internal::snap_planar_regions(mesh, fitted, mesh.points, is_constrained, planes);
+      result.number_of_planes = snapped.number_of_regions;
+      result.number_of_plane_vertices = snapped.number_of_snapped;
+      result.number_of_curved_regions = snapped.number_of_rejected;
     }
     // the filtered normals are the surface the safety check keeps the faces facing along: under noise along
     // the surface the input's own faces, folded over, turn its mollified normals (RESULTS-enhance.md,

@@ -469,7 +469,8 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
                   "flow_cap",
                   "height_radius",
                   "tangential_iterations",
-                  "outlier_threshold"},
+                  "outlier_threshold",
+                  "plane_flatness"},
                  true, "enhance");
   Enhance_settings settings;
   settings.threads = number_in(threads, "threads", 0, 4096);
@@ -517,6 +518,8 @@ py::array_t<double> enhance(const Float_array& vertices, const Index_array& tria
       number_in(option(options, "normal_along", settings.normal_along_factor), "normal_along", 1, 10);
   settings.outlier_threshold = number_in(option(options, "outlier_threshold", settings.outlier_threshold),
                                          "outlier_threshold", 0, 1000);
+  settings.plane_flatness =
+      number_in(option(options, "plane_flatness", settings.plane_flatness), "plane_flatness", 0, 100);
   settings.vertex_iterations = number_in(option(options, "vertex_iterations", settings.vertex_iterations),
                                          "vertex_iterations", 0, 1000);
   settings.is_flow_on_features_only = option(options, "flow_on_features", settings.is_flow_on_features_only);
@@ -816,7 +819,7 @@ constexpr const char* enhance_doc =
     R"doc(enhance(vertices, triangles, *, sigma_c="1.75l", bilateral_iterations="auto", inflation=1.0,
         flow_iterations=5, steps="bilateral", filter="normals", normal_iterations="auto",
         normal_discrepancy=1.0, normal_scale="0.6l", normal_range="auto", normal_range_factor="auto", normal_along=3.0,
-        vertex_iterations=10, outlier_threshold=6.0, flow_on_features=False, pre_smoothing=1, flow_step="0.08l",
+        vertex_iterations=10, outlier_threshold=6.0, plane_flatness=1.0, flow_on_features=False, pre_smoothing=1, flow_step="0.08l",
         flow_cap="0.1l", height_radius="3l", threads=0, **field_options)
 
 Relief enhancement (``prominent enhance``): returns the enhanced vertices, float64 (n, 3), same order;
@@ -829,7 +832,8 @@ and ``normal_iterations`` take ``"auto"``
 each iteration ``normal_range_factor`` times how much the guidance normals of neighbouring faces typically
 differ, as ``--normal-range auto``; ``normal_range_factor="auto"``: from the scan's feature scale, 2 to 4, as
 ``--normal-range-factor auto``. ``outlier_threshold``: the outlier step before the filter, as
-``--outlier-threshold`` (6 estimated noise deviations; 0: none).)doc";
+``--outlier-threshold`` (6 estimated noise deviations; 0: none). ``plane_flatness``: the plane step after
+the normal filter, as ``--plane-flatness`` (1 estimated noise deviation; 0: none).)doc";
 constexpr const char* color_doc =
     R"doc(color(vertices, triangles, *, method="prominent", lambda_=0.0, transfer="arctan",
       colormap="grey", smooth_along=None, smooth_across=None, threads=0, **field_options)

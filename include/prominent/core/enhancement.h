@@ -108,6 +108,15 @@ struct Enhance_settings {
   /// none of the four real denoising pairs' vertices and takes the validation set's sparse outliers at
   /// 0.15 l from 3.25 to 2.8 degrees (benchmark/RESULTS-enhance.md, "Outliers").
   double outlier_threshold = 6;
+  /// the plane step after the normal filter (doc/method.md §8, "Planar regions"): the regions of the
+  /// filtered surface grown over faces within 8 degrees and 3 estimated noise deviations of a plane, 200
+  /// faces or more, whose input the quadric fitted to it shows flat (departing from a plane by less than
+  /// this many estimated noise deviations, two standard errors included), are put onto their plane,
+  /// blended in over 4 rings; 0: no plane step. With `filter_kind = normals`, on a scan with measurable
+  /// noise. On a curved base no region passes. At 1 it lowers the normal error of the validation set's
+  /// planar families by 0.5-0.7 degrees at 0.3 l and of Block and Fandisk by 0.2, and moves no vertex of
+  /// the busts (benchmark/RESULTS-enhance.md, "Planar regions").
+  double plane_flatness = 1;
   /// iterations of a tangential relaxation before step 1: each interior vertex moved half-way to its
   /// 1-ring's centroid in its tangent plane, which unfolds faces folded by noise along the surface without
   /// moving the surface to first order; 0: none. `automatic_iterations`: `automatic_tangential_iterations`
@@ -263,10 +272,13 @@ struct Enhancement_result {
   double largest_move = 0;              ///< largest distance of a vertex from its input position
   double median_edge_length = 0;        ///< l
   double field_seconds = 0, bilateral_seconds = 0, flow_seconds = 0;  ///< wall time of each stage
-  Scan_estimates scan;            ///< the input's noise, when a step derived a parameter from it
-  int tangential_iterations = 0;  ///< iterations of the tangential relaxation run
-  double normal_discrepancy = 0;  ///< with `filter_kind = normals`: winsorised RMS distance of the result
-                                  ///< from the input along the normals, in l
+  Scan_estimates scan;               ///< the input's noise, when a step derived a parameter from it
+  int tangential_iterations = 0;     ///< iterations of the tangential relaxation run
+  double normal_discrepancy = 0;     ///< with `filter_kind = normals`: winsorised RMS distance of the result
+                                     ///< from the input along the normals, in l
+  std::size_t number_of_planes = 0;  ///< regions the plane step put onto their plane
+  std::size_t number_of_plane_vertices = 0;  ///< vertices it moved towards a plane
+  std::size_t number_of_curved_regions = 0;  ///< regions it grew but the input showed curved
 };
 
 namespace core {

@@ -1,0 +1,294 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/planar_regions.h"
+
+#include "core/quadric_fit.h"
+
+#include <prominent/core/constants.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace prominent::internal {
+
+namespace {
+
+constexpr Index no_face = std::numeric_limits<Index>::max();
+// labels of the faces: a region's index, or one of these
+constexpr std::int64_t unassigned = -1;
+constexpr std::int64_t left_over = -2;  // grown into a region too small: joinable, but no seed
+// the plane of a growing region is refitted each time the region doubles, from this size on
+constexpr std::size_t first_refit = 16;
+
+/// returns, per face, the faces across its three edges (`no_face` on a border).
+std::vector<std::array<Index, 3>> edge_adjacent_faces(const Array_mesh& mesh) {
+  std::vector<std::array<Index, 3>> adjacent(mesh.triangles.size(), {no_face, no_face, no_face});
+  for (Index f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    for (int e = 0; e < 3; ++e) {
+      const Index u = t[e], v = t[(e + 1) % 3];
+      for (Index k = mesh.face_offsets[u]; k < mesh.face_offsets[u + 1]; ++k) {
+        const Index g = mesh.vertex_faces[k];
+        if (g == f) continue;
+        const auto& s = mesh.triangles[g];
+        if (s[0] == v || s[1] == v || s[2] == v) {
+          adjacent[f][e] = g;
+          break;
+        }
+      }
+    }
+  }
+  return adjacent;
+}
+
+/// The first and second moments of a set of points, and the plane through them.
+struct Moments {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  double count = 0;
+
+  void add(const Eigen::Vector3d& p) {
+    sum += p;
+    outer += p * p.transpose();
+    ++count;
+  }
+  /// sets `centre` and `normal` (turned to the side of `normal`'s old value) to the least-squares plane.
+  void plane(Eigen::Vector3d& centre, Eigen::Vector3d& normal) const {
+    const Eigen::Vector3d mean = sum / count;
+    const Eigen::Matrix3d covariance = outer / count - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+    if (eigen.info() != Eigen::Success || !eigen.eigenvectors().allFinite()) return;
+    Eigen::Vector3d fitted = eigen.eigenvectors().col(0);
+    if (fitted.dot(normal) < 0) fitted = -fitted;
+    centre = mean;
+    normal = fitted;
+  }
+};
+
+/// How far the quadric fitted to a region's input departs from a plane, two standard errors included.
+struct Departure {
+  double height = std::numeric_limits<double>::infinity();  ///< largest offset, mesh units
+  double slope = std::numeric_limits<double>::infinity();   ///< largest angle between the normals, radians
+};
+
+/// returns how far the quadric fitted to the heights of `input` at `vertices` over the plane (`centre`,
+/// `normal`) departs from its own best plane over them: what putting them onto a plane takes away.
+Departure quadric_departure(const std::vector<Index>& vertices, const std::vector<Eigen::Vector3d>& input,
+                            const Eigen::Vector3d& centre, const Eigen::Vector3d& normal) {
+  Departure departure;
+  const std::size_t n = vertices.size();
+  if (n < 2 * minimal_quadric_points) return departure;
+  const Eigen::Vector3d seed =
+      std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d a = normal.cross(seed).normalized(), b = normal.cross(a);
+  double scale = 0;
+  for (Index v : vertices) scale = std::max(scale, (input[v] - centre).norm());
+  if (!(scale > 0) || !std::isfinite(scale)) return departure;
+  using Row = Eigen::Matrix<double, 6, 1>;
+  std::vector<Row> rows(n);
+  std::vector<double> heights(n);
+  Eigen::Matrix<double, 6, 6> normal_matrix = Eigen::Matrix<double, 6, 6>::Zero();
+  Row right = Row::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d d = (input[vertices[k]] - centre) / scale;
+    const double x = d.dot(a), y = d.dot(b);
+    rows[k] << 1, x, y, x * x, x * y, y * y;
+    heights[k] = d.dot(normal);
+    normal_matrix += rows[k] * rows[k].transpose();
+    right += rows[k] * heights[k];
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(normal_matrix);
+  if (solver.info() != Eigen::Success) return departure;
+  const Row coefficients = solver.solve(right);
+  double squares = 0;
+  for (std::size_t k = 0; k < n; ++k) squares += std::pow(heights[k] - rows[k].dot(coefficients), 2);
+  const Eigen::Matrix3d covariance =
+      squares / double(n - 6) *
+      solver.solve(Eigen::Matrix<double, 6, 6>::Identity()).bottomRightCorner<3, 3>();
+  const Eigen::Vector3d curvature = coefficients.tail<3>();
+  // the quadric's second-order part less its best plane over the region, Q c - [1 x y] P c, with P the
+  // least-squares plane of each second-order monomial: linear in c, so its standard error follows from c's
+  Eigen::Matrix3d plane_matrix = Eigen::Matrix3d::Zero(), plane_right = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    plane_matrix += rows[k].head<3>() * rows[k].head<3>().transpose();
+    plane_right += rows[k].head<3>() * rows[k].tail<3>().transpose();
+  }
+  const Eigen::Matrix3d planes = plane_matrix.ldlt().solve(plane_right);
+  double height = 0, slope = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = rows[k](1), y = rows[k](2);
+    const Eigen::RowVector3d offset = rows[k].tail<3>().transpose() - rows[k].head<3>().transpose() * planes;
+    height =
+        std::max(height, std::abs(offset.dot(curvature)) +
+                             2 * std::sqrt(std::max(0.0, double(offset * covariance * offset.transpose()))));
+    Eigen::Matrix<double, 2, 3> gradient;
+    gradient << 2 * x, y, 0, 0, x, 2 * y;
+    gradient -= planes.bottomRows<2>();
+    const Eigen::Matrix2d spread = gradient * covariance * gradient.transpose();
+    const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread, Eigen::EigenvaluesOnly)
+                               .eigenvalues()
+                               .maxCoeff();
+    slope = std::max(slope, (gradient * curvature).norm() + 2 * std::sqrt(std::max(0.0, largest)));
+  }
+  if (std::isfinite(height) && std::isfinite(slope)) {
+    departure.height = height * scale;
+    departure.slope = std::atan(slope);
+  }
+  return departure;
+}
+
+}  // namespace
+
+Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen::Vector3d>& points,
+                                      const std::vector<Eigen::Vector3d>& input,
+                                      const std::vector<std::uint8_t>& is_constrained,
+                                      const Plane_snap_parameters& parameters) {
+  Plane_snap_result result;
+  const std::size_t faces = mesh.triangles.size();
+  if (!(parameters.noise > 0) || faces == 0) return result;
+  const auto adjacent = edge_adjacent_faces(mesh);
+  std::vector<Eigen::Vector3d> normals(faces);
+  for (Index f = 0; f < faces; ++f) normals[f] = unit_or_zero(face_area_normal(mesh, points, f));
+
+  // seeds from the smoothest faces: the least mean difference to the normals across their edges
+  std::vector<double> roughness(faces, std::numeric_limits<double>::infinity());
+  for (Index f = 0; f < faces; ++f) {
+    if (normals[f].isZero()) continue;
+    double sum = 0;
+    int count = 0;
+    for (Index g : adjacent[f]) {
+      if (g == no_face || normals[g].isZero()) continue;
+      sum += 1 - normals[f].dot(normals[g]);
+      ++count;
+    }
+    if (count > 0) roughness[f] = sum / count;
+  }
+  std::vector<Index> order(faces);
+  std::iota(order.begin(), order.end(), Index(0));
+  std::stable_sort(order.begin(), order.end(), [&](Index f, Index g) { return roughness[f] < roughness[g]; });
+
+  const double cosine = std::cos(parameters.growth_angle * pi / 180);
+  const double distance = parameters.growth_distance * parameters.noise;
+  std::vector<std::int64_t> label(faces, unassigned);
+  std::vector<std::int64_t> vertex_stamp(mesh.size(), -1);
+  struct Region {
+    std::vector<Index> faces;
+    Eigen::Vector3d centre, normal;
+  };
+  std::vector<Region> regions;
+  std::int64_t attempt = 0;
+  for (Index s : order) {
+    if (label[s] != unassigned || !std::isfinite(roughness[s])) continue;
+    ++attempt;
+    const std::int64_t id = std::int64_t(regions.size());
+    Region region;
+    region.centre =
+        (points[mesh.triangles[s][0]] + points[mesh.triangles[s][1]] + points[mesh.triangles[s][2]]) / 3;
+    region.normal = normals[s];
+    Moments moments;
+    const auto add = [&](Index f) {
+      label[f] = id;
+      region.faces.push_back(f);
+      for (Index v : mesh.triangles[f])
+        if (vertex_stamp[v] != attempt) {
+          vertex_stamp[v] = attempt;
+          moments.add(points[v]);
+        }
+    };
+    add(s);
+    std::size_t refit = first_refit;
+    for (std::size_t next = 0; next < region.faces.size(); ++next) {
+      for (Index g : adjacent[region.faces[next]]) {
+        if (g == no_face || label[g] >= 0 || normals[g].dot(region.normal) <= cosine) continue;
+        bool is_near = true;
+        for (Index v : mesh.triangles[g])
+          is_near = is_near && std::abs((points[v] - region.centre).dot(region.normal)) < distance;
+        if (!is_near) continue;
+        add(g);
+        if (region.faces.size() >= refit) {
+          moments.plane(region.centre, region.normal);
+          refit *= 2;
+        }
+      }
+    }
+    if (region.faces.size() < parameters.minimal_faces) {
+      for (Index f : region.faces) label[f] = left_over;
+      continue;
+    }
+    moments.plane(region.centre, region.normal);
+    regions.push_back(std::move(region));
+  }
+
+  // the test on the input, then the vertices of the regions that pass, blended in over a few rings
+  std::vector<std::uint8_t> is_flat(regions.size(), 0);
+  std::vector<Index> vertices;
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    vertices.clear();
+    for (Index f : regions[r].faces)
+      for (Index v : mesh.triangles[f]) vertices.push_back(v);
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    // flat: the plane takes away less height than the noise, and turns no normal by more than the
+    // filtered normals already stray from it on average
+    const Departure departure = quadric_departure(vertices, input, regions[r].centre, regions[r].normal);
+    double stray = 0;
+    for (Index f : regions[r].faces)
+      stray += std::acos(std::clamp(std::abs(normals[f].dot(regions[r].normal)), 0.0, 1.0));
+    stray /= double(regions[r].faces.size());
+    is_flat[r] = departure.height < parameters.flatness * parameters.noise && departure.slope < stray;
+    if (is_flat[r]) {
+      ++result.number_of_regions;
+      result.number_of_faces += regions[r].faces.size();
+    } else {
+      ++result.number_of_rejected;
+    }
+  }
+  if (result.number_of_regions == 0) return result;
+  // the region of each vertex whose faces all lie in one flat region; rings from the others (0 on them)
+  const std::size_t n = mesh.size();
+  constexpr std::int64_t none = -1;
+  std::vector<std::int64_t> vertex_region(n, none);
+  std::vector<int> rings(n, std::numeric_limits<int>::max());
+  std::vector<Index> front;
+  for (Index v = 0; v < n; ++v) {
+    std::int64_t common = none;
+    bool is_inside = mesh.face_offsets[v + 1] > mesh.face_offsets[v];
+    for (Index k = mesh.face_offsets[v]; k < mesh.face_offsets[v + 1] && is_inside; ++k) {
+      const std::int64_t l = label[mesh.vertex_faces[k]];
+      if (l < 0 || !is_flat[std::size_t(l)] || (common != none && l != common)) is_inside = false;
+      common = l;
+    }
+    if (is_inside) {
+      vertex_region[v] = common;
+    } else {
+      rings[v] = 0;
+      front.push_back(v);
+    }
+  }
+  for (int ring = 1; ring < parameters.blend_rings && !front.empty(); ++ring) {
+    std::vector<Index> next;
+    for (Index v : front)
+      for (Index k = mesh.neighbor_offsets[v]; k < mesh.neighbor_offsets[v + 1]; ++k) {
+        const Index u = mesh.neighbors[k];
+        if (rings[u] > ring) {
+          rings[u] = ring;
+          next.push_back(u);
+        }
+      }
+    front.swap(next);
+  }
+  for (Index v = 0; v < n; ++v) {
+    if (vertex_region[v] == none || is_constrained[v]) continue;
+    const Region& region = regions[std::size_t(vertex_region[v])];
+    const double weight = std::min(1.0, double(rings[v]) / parameters.blend_rings);
+    points[v] -= weight * (points[v] - region.centre).dot(region.normal) * region.normal;
+    ++result.number_of_snapped;
+  }
+  return result;
+}
+
+}  // namespace prominent::internal

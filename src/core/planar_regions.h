@@ -1,0 +1,57 @@
+// Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PROMINENT_CORE_PLANAR_REGIONS_H
+#define PROMINENT_CORE_PLANAR_REGIONS_H
+
+// The enhancement's plane step (doc/method.md §8, "Planar regions"): after the normal filter, the regions of
+// the filtered surface that are planes (a relief's flat ground, a tablet's field, a CAD model's faces) are
+// put onto their plane. A filter averages its noise over a few faces only, so it leaves a low-frequency
+// waviness on flat ground that more iterations remove only slowly and at the cost of the relief; a region
+// found flat is flattened at once. A region is grown over the faces from the smoothest ones, and is put onto
+// its plane only when the input itself shows it flat: the quadric fitted to the input's vertices of the
+// region departs from a plane, with confidence (two standard errors), by less than the noise in height and
+// by less in angle than the filtered normals already stray from the plane on average, so that the plane
+// cannot turn a normal further from the truth than the filter left it. On a curved base (a cylinder, a
+// sphere, a bust) no region passes, so nothing is faceted.
+
+#include <prominent/core/array_mesh.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace prominent::internal {
+
+/// The parameters of `snap_planar_regions`.
+struct Plane_snap_parameters {
+  double noise = 0;  ///< the scan's noise (standard deviation along the normals), mesh units
+  /// a region is put onto its plane when the quadric fitted to the input over it departs from its own best
+  /// plane by less than this many `noise` at every vertex, two standard errors included (and by less in
+  /// angle than the filtered normals' mean angle to the plane)
+  double flatness = 1;
+  double growth_angle = 8;  ///< degrees: a face joins a region when its normal is this close to the plane's
+  double growth_distance = 3;       ///< ... and its vertices are within this many `noise` of the plane
+  std::size_t minimal_faces = 200;  ///< smaller regions are not planes (the test has too little power)
+  int blend_rings = 4;  ///< a vertex k rings inside a region moves k / blend_rings of the way to the plane
+};
+
+/// What `snap_planar_regions` did.
+struct Plane_snap_result {
+  std::size_t number_of_regions = 0;   ///< regions put onto their plane
+  std::size_t number_of_faces = 0;     ///< faces in them
+  std::size_t number_of_snapped = 0;   ///< vertices moved towards a plane
+  std::size_t number_of_rejected = 0;  ///< regions grown but found curved by the input
+};
+
+/// moves the vertices of `mesh` at `points` (the filtered surface) inside the planar regions of that
+/// surface onto their planes, the regions tested on `input` (one position per vertex: the scan before the
+/// filter); constrained vertices do not move. Nothing moves when `parameters.noise` is not positive.
+Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen::Vector3d>& points,
+                                      const std::vector<Eigen::Vector3d>& input,
+                                      const std::vector<std::uint8_t>& is_constrained,
+                                      const Plane_snap_parameters& parameters);
+
+}  // namespace prominent::internal
+
+#endif  // PROMINENT_CORE_PLANAR_REGIONS_H
