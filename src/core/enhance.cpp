@@ -172,6 +172,7 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
       internal::Plane_snap_parameters planes;
       planes.noise = result.scan.noise * l;
       planes.flatness = settings.plane_flatness;
+      planes.threads = settings.threads;
       const internal::Plane_snap_result snapped =
           internal::snap_planar_regions(mesh, fitted, mesh.points, is_constrained, planes);
       result.number_of_planes = snapped.number_of_regions;

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The prominent authors. SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/planar_regions.h"
 
+#include "core/parallel.h"
 #include "core/quadric_fit.h"
 
 #include <prominent/core/constants.h>
@@ -25,9 +26,10 @@ constexpr std::int64_t left_over = -2;  // grown into a region too small: joinab
 constexpr std::size_t first_refit = 16;
 
 /// returns, per face, the faces across its three edges (`no_face` on a border).
-std::vector<std::array<Index, 3>> edge_adjacent_faces(const Array_mesh& mesh) {
+std::vector<std::array<Index, 3>> edge_adjacent_faces(const Array_mesh& mesh, int threads) {
   std::vector<std::array<Index, 3>> adjacent(mesh.triangles.size(), {no_face, no_face, no_face});
-  for (Index f = 0; f < mesh.triangles.size(); ++f) {
+  parallel_for_each_index(mesh.triangles.size(), threads, {}, [&](std::size_t face) {
+    const Index f = Index(face);
     const auto& t = mesh.triangles[f];
     for (int e = 0; e < 3; ++e) {
       const Index u = t[e], v = t[(e + 1) % 3];
@@ -41,7 +43,7 @@ std::vector<std::array<Index, 3>> edge_adjacent_faces(const Array_mesh& mesh) {
         }
       }
     }
-  }
+  });
   return adjacent;
 }
 
@@ -150,14 +152,16 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
   Plane_snap_result result;
   const std::size_t faces = mesh.triangles.size();
   if (!(parameters.noise > 0) || faces == 0) return result;
-  const auto adjacent = edge_adjacent_faces(mesh);
+  const auto adjacent = edge_adjacent_faces(mesh, parameters.threads);
   std::vector<Eigen::Vector3d> normals(faces);
-  for (Index f = 0; f < faces; ++f) normals[f] = unit_or_zero(face_area_normal(mesh, points, f));
+  parallel_for_each_index(faces, parameters.threads, {}, [&](std::size_t f) {
+    normals[f] = unit_or_zero(face_area_normal(mesh, points, Index(f)));
+  });
 
   // seeds from the smoothest faces: the least mean difference to the normals across their edges
   std::vector<double> roughness(faces, std::numeric_limits<double>::infinity());
-  for (Index f = 0; f < faces; ++f) {
-    if (normals[f].isZero()) continue;
+  parallel_for_each_index(faces, parameters.threads, {}, [&](std::size_t f) {
+    if (normals[f].isZero()) return;
     double sum = 0;
     int count = 0;
     for (Index g : adjacent[f]) {
@@ -166,7 +170,7 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
       ++count;
     }
     if (count > 0) roughness[f] = sum / count;
-  }
+  });
   std::vector<Index> order(faces);
   std::iota(order.begin(), order.end(), Index(0));
   std::stable_sort(order.begin(), order.end(), [&](Index f, Index g) { return roughness[f] < roughness[g]; });
@@ -228,10 +232,13 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
   std::vector<Index> vertices;
   for (std::size_t r = 0; r < regions.size(); ++r) {
     vertices.clear();
+    ++attempt;
     for (Index f : regions[r].faces)
-      for (Index v : mesh.triangles[f]) vertices.push_back(v);
-    std::sort(vertices.begin(), vertices.end());
-    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+      for (Index v : mesh.triangles[f])
+        if (vertex_stamp[v] != attempt) {
+          vertex_stamp[v] = attempt;
+          vertices.push_back(v);
+        }
     // flat: the plane takes away less height than the noise, and turns no normal by more than the
     // filtered normals already stray from it on average
     const Departure departure = quadric_departure(vertices, input, regions[r].centre, regions[r].normal);

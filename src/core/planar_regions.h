@@ -34,6 +34,7 @@ struct Plane_snap_parameters {
   double growth_distance = 3;       ///< ... and its vertices are within this many `noise` of the plane
   std::size_t minimal_faces = 200;  ///< smaller regions are not planes (the test has too little power)
   int blend_rings = 4;  ///< a vertex k rings inside a region moves k / blend_rings of the way to the plane
+  int threads = 0;      ///< 0: TBB's choice, 1: sequential
 };
 
 /// What `snap_planar_regions` did.
