@@ -842,7 +842,7 @@ double ground_roughness(const Mesh& mesh, const prominent::synthetic::Relief& re
 
 TEST(EnhanceRelief, PlanarRegionsArePutOntoTheirPlane) {
   // a raised relief on a plane with 0.3 l of noise: the flat ground, which the normal filter leaves wavy,
-  // is put onto its plane (at 20 000 vertices 3.66 -> 2.96 degrees of normal error)
+  // is put onto its plane (at 20 000 vertices 3.66 -> 2.92 degrees of normal error)
   const auto relief = prominent::synthetic::generate_relief(
       prominent::synthetic::validation_family("plane_raised_tanh", 8000, 0.3, 1));
   Mesh with = relief_mesh(relief, relief.input_positions), without = with;

@@ -33,7 +33,7 @@ struct Plane_snap_parameters {
   double growth_angle = 8;  ///< degrees: a face joins a region when its normal is this close to the plane's
   double growth_distance = 3;       ///< ... and its vertices are within this many `noise` of the plane
   std::size_t minimal_faces = 200;  ///< smaller regions are not planes (the test has too little power)
-  int blend_rings = 4;  ///< a vertex k rings inside a region moves k / blend_rings of the way to the plane
+  int blend_rings = 2;  ///< a vertex k rings inside a region moves k / blend_rings of the way to the plane
   int threads = 0;      ///< 0: TBB's choice, 1: sequential
 };
 

@@ -112,7 +112,7 @@ struct Enhance_settings {
   /// filtered surface grown over faces within 8 degrees and 3 estimated noise deviations of a plane, 200
   /// faces or more, whose input the quadric fitted to it shows flat (departing from a plane by less than
   /// this many estimated noise deviations, two standard errors included), are put onto their plane,
-  /// blended in over 4 rings; 0: no plane step. With `filter_kind = normals`, on a scan with measurable
+  /// blended in over 2 rings; 0: no plane step. With `filter_kind = normals`, on a scan with measurable
   /// noise. On a curved base no region passes. At 1 it lowers the normal error of the validation set's
   /// planar families by 0.5-0.7 degrees at 0.3 l and of Block and Fandisk by 0.2, and moves no vertex of
   /// the busts (benchmark/RESULTS-enhance.md, "Planar regions").
