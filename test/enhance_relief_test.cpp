@@ -842,7 +842,7 @@ double ground_roughness(const Mesh& mesh, const prominent::synthetic::Relief& re
 
 TEST(EnhanceRelief, PlanarRegionsArePutOntoTheirPlane) {
   // a raised relief on a plane with 0.3 l of noise: the flat ground, which the normal filter leaves wavy,
-  // is put onto its plane (at 20 000 vertices 3.66 -> 2.92 degrees of normal error)
+  // is put onto its plane (at 20 000 vertices 3.66 -> 2.82 degrees of normal error)
   const auto relief = prominent::synthetic::generate_relief(
       prominent::synthetic::validation_family("plane_raised_tanh", 8000, 0.3, 1));
   Mesh with = relief_mesh(relief, relief.input_positions), without = with;
@@ -926,6 +926,50 @@ TEST(PlanarRegions, APlaneIsFlattenedAndAStripOfACylinderIsNot) {
       EXPECT_EQ(result.number_of_snapped, 0u);
     }
   }
+}
+
+TEST(PlanarRegions, TheWavinessRemovedInsideIsRemovedBesideTheRegionToo) {
+  // flat ground on either side of a ridge, the filtered surface wavy everywhere (as a filter leaves it):
+  // the ground goes onto its plane, and the vertices of the ridge's foot, which share the waviness, take
+  // the moves of their neighbours inside, fading over 3 rings. Without that the border is a kink between
+  // the flattened ground and the wavy foot, and the faces beside the ground are further from the truth.
+  constexpr int cells = 60;
+  constexpr double h = 2.0 / cells, noise = 0.3;
+  const auto height = [&](double x) {
+    return std::abs(x) < 4 * h ? 1.5 * h * (1 + std::cos(M_PI * x / (4 * h))) : 0.0;
+  };
+  const auto patch = prominent::test::make_patch(
+      [&](double u, double v) { return Vector3d(u, v, height(u)); }, -1, 1, -1, 1, cells, 0.2, 13);
+  std::vector<std::array<prominent::Index, 3>> triangles;
+  for (const auto& t : patch.triangles)
+    triangles.push_back({prominent::Index(t[0]), prominent::Index(t[1]), prominent::Index(t[2])});
+  const prominent::Array_mesh clean = prominent::make_array_mesh(patch.points, triangles);
+  std::vector<Vector3d> input = clean.points, wavy = clean.points;
+  std::mt19937 random(3);
+  std::normal_distribution<double> deviate(0, noise * clean.median_edge_length);
+  for (std::size_t i = 0; i < input.size(); ++i)
+    input[i] += deviate(random) * prominent::area_weighted_vertex_normal(clean, prominent::Index(i));
+  for (auto& p : wavy) p.z() += 0.1 * h * std::sin(p.x() / (3 * h) + 1) * std::cos(p.y() / (4 * h));
+  const std::vector<std::uint8_t> free(clean.size(), 0);
+  const auto error = [&](const std::vector<Vector3d>& points) {
+    double sum = 0;
+    for (prominent::Index f = 0; f < clean.triangles.size(); ++f)
+      sum += std::acos(std::clamp(prominent::unit_or_zero(prominent::face_area_normal(clean, points, f))
+                                      .dot(prominent::unit_or_zero(prominent::face_area_normal(clean, f))),
+                                  -1., 1.));
+    return sum / double(clean.triangles.size()) * degrees_per_radian;
+  };
+  prominent::internal::Plane_snap_parameters parameters;
+  parameters.noise = noise * clean.median_edge_length;
+  std::vector<Vector3d> extended = wavy, cut = wavy;
+  const auto with = prominent::internal::snap_planar_regions(clean, extended, input, free, parameters);
+  parameters.extension_rings = 0;
+  const auto without = prominent::internal::snap_planar_regions(clean, cut, input, free, parameters);
+  EXPECT_GE(with.number_of_regions, 1u);
+  EXPECT_EQ(with.number_of_regions, without.number_of_regions);
+  EXPECT_GT(with.number_of_snapped, without.number_of_snapped);
+  EXPECT_LT(error(extended), error(cut)) << error(wavy);
+  EXPECT_LT(error(cut), error(wavy));
 }
 
 TEST(EnhanceRelief, SafetyCheckHoldsBackMovesThatWouldFlipFaces) {

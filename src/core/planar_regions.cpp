@@ -255,46 +255,55 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
     }
   }
   if (result.number_of_regions == 0) return result;
-  // the region of each vertex whose faces all lie in one flat region; rings from the others (0 on them)
+  // the vertices whose faces all lie in one flat region go onto its plane
   const std::size_t n = mesh.size();
-  constexpr std::int64_t none = -1;
-  std::vector<std::int64_t> vertex_region(n, none);
-  std::vector<int> rings(n, std::numeric_limits<int>::max());
+  std::vector<Eigen::Vector3d> moves(n, Eigen::Vector3d::Zero());
+  std::vector<std::uint8_t> is_moved(n, 0);
   std::vector<Index> front;
   for (Index v = 0; v < n; ++v) {
+    constexpr std::int64_t none = -1;
     std::int64_t common = none;
-    bool is_inside = mesh.face_offsets[v + 1] > mesh.face_offsets[v];
+    bool is_inside = mesh.face_offsets[v + 1] > mesh.face_offsets[v] && !is_constrained[v];
     for (Index k = mesh.face_offsets[v]; k < mesh.face_offsets[v + 1] && is_inside; ++k) {
       const std::int64_t l = label[mesh.vertex_faces[k]];
       if (l < 0 || !is_flat[std::size_t(l)] || (common != none && l != common)) is_inside = false;
       common = l;
     }
-    if (is_inside) {
-      vertex_region[v] = common;
-    } else {
-      rings[v] = 0;
-      front.push_back(v);
-    }
+    if (!is_inside) continue;
+    const Region& region = regions[std::size_t(common)];
+    moves[v] = -(points[v] - region.centre).dot(region.normal) * region.normal;
+    is_moved[v] = 1;
+    front.push_back(v);
   }
-  for (int ring = 1; ring < parameters.blend_rings && !front.empty(); ++ring) {
+  // the filter's waviness, which the plane removed inside, is shared by the vertices beside the region (the
+  // foot of a step): they take the mean move of their neighbours one ring in, fading to none over
+  // `extension_rings` rings, so that no kink is left at the region's border
+  std::vector<Eigen::Vector3d> sums(n, Eigen::Vector3d::Zero());
+  std::vector<int> counts(n, 0);
+  for (int ring = 1; ring <= parameters.extension_rings && !front.empty(); ++ring) {
     std::vector<Index> next;
     for (Index v : front)
       for (Index k = mesh.neighbor_offsets[v]; k < mesh.neighbor_offsets[v + 1]; ++k) {
         const Index u = mesh.neighbors[k];
-        if (rings[u] > ring) {
-          rings[u] = ring;
-          next.push_back(u);
-        }
+        if (is_moved[u] || is_constrained[u]) continue;
+        if (counts[u] == 0) next.push_back(u);
+        sums[u] += moves[v];
+        ++counts[u];
       }
+    // the move falls linearly, from 1 inside to 0 at `extension_rings` + 1 rings out
+    const double ratio =
+        double(parameters.extension_rings + 1 - ring) / double(parameters.extension_rings + 2 - ring);
+    for (Index u : next) {
+      moves[u] = ratio * sums[u] / double(counts[u]);
+      is_moved[u] = 1;
+    }
     front.swap(next);
   }
-  for (Index v = 0; v < n; ++v) {
-    if (vertex_region[v] == none || is_constrained[v]) continue;
-    const Region& region = regions[std::size_t(vertex_region[v])];
-    const double weight = std::min(1.0, double(rings[v]) / parameters.blend_rings);
-    points[v] -= weight * (points[v] - region.centre).dot(region.normal) * region.normal;
-    ++result.number_of_snapped;
-  }
+  for (Index v = 0; v < n; ++v)
+    if (is_moved[v]) {
+      points[v] += moves[v];
+      ++result.number_of_snapped;
+    }
   return result;
 }
 

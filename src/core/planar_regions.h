@@ -33,15 +33,17 @@ struct Plane_snap_parameters {
   double growth_angle = 8;  ///< degrees: a face joins a region when its normal is this close to the plane's
   double growth_distance = 3;       ///< ... and its vertices are within this many `noise` of the plane
   std::size_t minimal_faces = 200;  ///< smaller regions are not planes (the test has too little power)
-  int blend_rings = 2;  ///< a vertex k rings inside a region moves k / blend_rings of the way to the plane
-  int threads = 0;      ///< 0: TBB's choice, 1: sequential
+  /// the vertices of a region go onto its plane, those k rings outside it (k <= extension_rings) move by
+  /// (extension_rings + 1 - k) / (extension_rings + 1) of the mean move of their neighbours one ring in
+  int extension_rings = 3;
+  int threads = 0;  ///< 0: TBB's choice, 1: sequential
 };
 
 /// What `snap_planar_regions` did.
 struct Plane_snap_result {
   std::size_t number_of_regions = 0;   ///< regions put onto their plane
   std::size_t number_of_faces = 0;     ///< faces in them
-  std::size_t number_of_snapped = 0;   ///< vertices moved towards a plane
+  std::size_t number_of_snapped = 0;   ///< vertices moved: onto a plane, or beside one
   std::size_t number_of_rejected = 0;  ///< regions grown but found curved by the input
 };
 
