@@ -110,12 +110,14 @@ struct Enhance_settings {
   double outlier_threshold = 6;
   /// the plane step after the normal filter (doc/method.md §8, "Planar regions"): the regions of the
   /// filtered surface grown over faces within 8 degrees and 3 estimated noise deviations of a plane, 200
-  /// faces or more, whose input the quadric fitted to it shows flat (departing from a plane by less than
-  /// this many estimated noise deviations, two standard errors included), are put onto their plane,
-  /// blended in over 2 rings; 0: no plane step. With `filter_kind = normals`, on a scan with measurable
-  /// noise. On a curved base no region passes. At 1 it lowers the normal error of the validation set's
-  /// planar families by 0.5-0.7 degrees at 0.3 l and of Block and Fandisk by 0.2, and moves no vertex of
-  /// the busts (benchmark/RESULTS-enhance.md, "Planar regions").
+  /// faces or more, whose input the quadric fitted to it shows flat (departing from a plane, two standard
+  /// errors included, by less than this many estimated noise deviations in height and by less in angle
+  /// than the filtered normals stray from the plane), are put onto their plane, and the vertices beside
+  /// them take their neighbours' moves, fading over 3 rings; 0: no plane step. With `filter_kind =
+  /// normals`, on a scan with measurable noise. On a curved base no region passes. At 1 it lowers the
+  /// normal error of the validation set's planar families by 0.5-1.4 degrees at 0.3 l and of Block and
+  /// Fandisk by 0.45 and 0.2, and moves 306 of Julius's 36 201 vertices (benchmark/RESULTS-enhance.md,
+  /// "Planar regions").
   double plane_flatness = 1;
   /// iterations of a tangential relaxation before step 1: each interior vertex moved half-way to its
   /// 1-ring's centroid in its tangent plane, which unfolds faces folded by noise along the surface without
