@@ -877,6 +877,29 @@ TEST(EnhanceRelief, ACurvedBaseIsNotFaceted) {
   }
 }
 
+/// A clean patch of `surface` over [-1, 1]^2 (`cells` x `cells`, jittered, `seed`) as an `Array_mesh`, and
+/// its vertices moved along their normals by Gaussian noise of `noise` edge lengths: the plane step's input.
+struct Noisy_patch {
+  prominent::Array_mesh clean;
+  std::vector<Vector3d> input;
+};
+
+Noisy_patch noisy_patch(const std::function<Vector3d(double, double)>& surface, int cells, double noise,
+                        unsigned seed, unsigned noise_seed) {
+  const auto patch = prominent::test::make_patch(surface, -1, 1, -1, 1, cells, 0.2, seed);
+  std::vector<std::array<prominent::Index, 3>> triangles;
+  for (const auto& t : patch.triangles)
+    triangles.push_back({prominent::Index(t[0]), prominent::Index(t[1]), prominent::Index(t[2])});
+  Noisy_patch result{prominent::make_array_mesh(patch.points, triangles), {}};
+  result.input = result.clean.points;
+  std::mt19937 random(noise_seed);
+  std::normal_distribution<double> deviate(0, noise * result.clean.median_edge_length);
+  for (std::size_t i = 0; i < result.input.size(); ++i)
+    result.input[i] +=
+        deviate(random) * prominent::area_weighted_vertex_normal(result.clean, prominent::Index(i));
+  return result;
+}
+
 TEST(PlanarRegions, APlaneIsFlattenedAndAStripOfACylinderIsNot) {
   // the plane step alone, given a perfect filter (the clean surface) and the noisy input (0.5 l). On a
   // plane the region covers the grid and its inside lands on the plane. On a cylinder of radius 40 l the
@@ -890,16 +913,10 @@ TEST(PlanarRegions, APlaneIsFlattenedAndAStripOfACylinderIsNot) {
       return radius > 0 ? Vector3d(radius * std::sin(u / radius), v, radius * std::cos(u / radius) - radius)
                         : Vector3d(u, v, 0);
     };
-    const auto patch = prominent::test::make_patch(surface, -1, 1, -1, 1, cells, 0.2, 11);
-    std::vector<std::array<prominent::Index, 3>> triangles;
-    for (const auto& t : patch.triangles)
-      triangles.push_back({prominent::Index(t[0]), prominent::Index(t[1]), prominent::Index(t[2])});
-    const prominent::Array_mesh clean = prominent::make_array_mesh(patch.points, triangles);
-    std::vector<Vector3d> input = clean.points, points = clean.points;
-    std::mt19937 random(5);
-    std::normal_distribution<double> deviate(0, noise * clean.median_edge_length);
-    for (std::size_t i = 0; i < input.size(); ++i)
-      input[i] += deviate(random) * prominent::area_weighted_vertex_normal(clean, prominent::Index(i));
+    const Noisy_patch patch = noisy_patch(surface, cells, noise, 11, 5);
+    const prominent::Array_mesh& clean = patch.clean;
+    const std::vector<Vector3d>& input = patch.input;
+    std::vector<Vector3d> points = clean.points;
     // the filtered surface: the clean one with a waviness of up to 2 degrees, as a filter leaves it
     for (auto& p : points) p.z() += 0.1 * h * std::sin(p.x() / (3 * h)) * std::cos(p.y() / (4 * h));
     prominent::internal::Plane_snap_parameters parameters;
@@ -938,17 +955,11 @@ TEST(PlanarRegions, TheWavinessRemovedInsideIsRemovedBesideTheRegionToo) {
   const auto height = [&](double x) {
     return std::abs(x) < 4 * h ? 1.5 * h * (1 + std::cos(M_PI * x / (4 * h))) : 0.0;
   };
-  const auto patch = prominent::test::make_patch(
-      [&](double u, double v) { return Vector3d(u, v, height(u)); }, -1, 1, -1, 1, cells, 0.2, 13);
-  std::vector<std::array<prominent::Index, 3>> triangles;
-  for (const auto& t : patch.triangles)
-    triangles.push_back({prominent::Index(t[0]), prominent::Index(t[1]), prominent::Index(t[2])});
-  const prominent::Array_mesh clean = prominent::make_array_mesh(patch.points, triangles);
-  std::vector<Vector3d> input = clean.points, wavy = clean.points;
-  std::mt19937 random(3);
-  std::normal_distribution<double> deviate(0, noise * clean.median_edge_length);
-  for (std::size_t i = 0; i < input.size(); ++i)
-    input[i] += deviate(random) * prominent::area_weighted_vertex_normal(clean, prominent::Index(i));
+  const Noisy_patch patch =
+      noisy_patch([&](double u, double v) { return Vector3d(u, v, height(u)); }, cells, noise, 13, 3);
+  const prominent::Array_mesh& clean = patch.clean;
+  const std::vector<Vector3d>& input = patch.input;
+  std::vector<Vector3d> wavy = clean.points;
   for (auto& p : wavy) p.z() += 0.1 * h * std::sin(p.x() / (3 * h) + 1) * std::cos(p.y() / (4 * h));
   const std::vector<std::uint8_t> free(clean.size(), 0);
   const auto error = [&](const std::vector<Vector3d>& points) {
