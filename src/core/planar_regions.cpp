@@ -47,13 +47,16 @@ std::vector<std::array<Index, 3>> edge_adjacent_faces(const Array_mesh& mesh, in
   return adjacent;
 }
 
-/// The first and second moments of a set of points, and the plane through them.
+/// The first and second moments of a set of points about `origin` (a point near them, so that the
+/// covariance does not cancel digits on a scan far from the coordinates' origin), and the plane through them.
 struct Moments {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
   double count = 0;
 
-  void add(const Eigen::Vector3d& p) {
+  void add(const Eigen::Vector3d& point) {
+    const Eigen::Vector3d p = point - origin;
     sum += p;
     outer += p * p.transpose();
     ++count;
@@ -66,7 +69,7 @@ struct Moments {
     if (eigen.info() != Eigen::Success || !eigen.eigenvectors().allFinite()) return;
     Eigen::Vector3d fitted = eigen.eigenvectors().col(0);
     if (fitted.dot(normal) < 0) fitted = -fitted;
-    centre = mean;
+    centre = origin + mean;
     normal = fitted;
   }
 };
@@ -194,6 +197,7 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
         (points[mesh.triangles[s][0]] + points[mesh.triangles[s][1]] + points[mesh.triangles[s][2]]) / 3;
     region.normal = normals[s];
     Moments moments;
+    moments.origin = region.centre;
     const auto add = [&](Index f) {
       label[f] = id;
       region.faces.push_back(f);
@@ -227,7 +231,7 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
     regions.push_back(std::move(region));
   }
 
-  // the test on the input, then the vertices of the regions that pass, blended in over a few rings
+  // the test on the input
   std::vector<std::uint8_t> is_flat(regions.size(), 0);
   std::vector<Index> vertices;
   for (std::size_t r = 0; r < regions.size(); ++r) {
