@@ -628,6 +628,8 @@ TEST(CliEnhance, WritesTheMeshWithItsVerticesAndFacesInEveryFormat) {
         << run.err;
     for (const std::string expected :
          {"step 0: outliers: ", "step 2: flow off (--steps bilateral,flow", "field (computed once",
+          "; then planar regions onto their plane where the input departs from it by under 1 x the estimated "
+          "noise",
           "field solve: converged", "noise (estimated from ",
           "normal filter: ", "safety check: ", "largest move of a vertex", "timings: read", "wrote"})
       EXPECT_NE(run.err.find(expected), std::string::npos) << expected << " in\n" << run.err;
@@ -701,6 +703,7 @@ TEST(CliEnhance, BadOptionValuesExitTwoWithoutOutput) {
       {enhance + " --normal-range-factor wide", "invalid --normal-range-factor 'wide'"},
       {enhance + " --normal-range-factor 0.1", "invalid --normal-range-factor '0.1'"},
       {enhance + " --steps ,", "no step given"},
+      {enhance + " --plane-flatness -1", "--plane-flatness"},
       {enhance + " --filter median", "--filter"},
       {enhance + " --flow-step x", "--flow-step"},
       {enhance + " --flow-cap -1", "--flow-cap"},
@@ -722,7 +725,7 @@ TEST(CliEnhance, HelpListsTheOptions) {
   for (const std::string option :
        {"--output", "--sigma-c", "--bilateral-iterations", "--flow-iterations", "--steps", "--filter",
         "--pre-smoothing", "--flow-step", "--flow-cap", "--height-radius", "--base-scale", "--fit-radius",
-        "--solver", "--threads", "--quiet"})
+        "--solver", "--threads", "--quiet", "--plane-flatness", "--outlier-threshold"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
   const Cli_run top = directory.run("--help");
   EXPECT_NE(top.out.find("enhance"), std::string::npos) << top.out;
