@@ -167,23 +167,28 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
     } else {
       for (iterations = 0; iterations < settings.normal_iterations; ++iterations) step();
     }
-    // planar regions onto their planes, tested on the scan before the filter (mesh.points)
+    // the filtered normals are the surface the safety check keeps the faces facing along: under noise along
+    // the surface the input's own faces, folded over, turn its mollified normals (RESULTS-enhance.md,
+    // "The safety check's reference")
+    if (iterations > 0) enhancer.set_surface_normals(filter.normals());
+    const std::vector<Eigen::Vector3d> unfiltered =
+        is_plane_step && iterations > 0 ? mesh.points : std::vector<Eigen::Vector3d>();
+    result.bilateral = enhancer.move_to(std::move(fitted));
+    // planar regions onto their planes, tested on the scan before the filter, in a move of their own: the
+    // filter's move has untangled what it could, so the check refuses any defect the planes would add
     if (is_plane_step && iterations > 0) {
       internal::Plane_snap_parameters planes;
       planes.noise = result.scan.noise * l;
       planes.flatness = settings.plane_flatness;
       planes.threads = settings.threads;
+      std::vector<Eigen::Vector3d> planar = mesh.points;
       const internal::Plane_snap_result snapped =
-          internal::snap_planar_regions(mesh, fitted, mesh.points, is_constrained, planes);
+          internal::snap_planar_regions(mesh, planar, unfiltered, is_constrained, planes);
       result.number_of_planes = snapped.number_of_regions;
       result.number_of_plane_vertices = snapped.number_of_snapped;
       result.number_of_curved_regions = snapped.number_of_rejected;
+      if (snapped.number_of_snapped > 0) enhancer.move_to(std::move(planar));
     }
-    // the filtered normals are the surface the safety check keeps the faces facing along: under noise along
-    // the surface the input's own faces, folded over, turn its mollified normals (RESULTS-enhance.md,
-    // "The safety check's reference")
-    if (iterations > 0) enhancer.set_surface_normals(filter.normals());
-    result.bilateral = enhancer.move_to(std::move(fitted));
     result.bilateral.iterations = iterations;
     result.bilateral.filter_scale = parameters.spatial_sigma;
     if (!filter.range_sigmas().empty()) {

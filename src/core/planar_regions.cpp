@@ -261,7 +261,7 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
   if (result.number_of_regions == 0) return result;
   // the vertices whose faces all lie in one flat region go onto its plane
   const std::size_t n = mesh.size();
-  std::vector<Eigen::Vector3d> moves(n, Eigen::Vector3d::Zero()), plane_normals(n, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> moves(n, Eigen::Vector3d::Zero());
   std::vector<std::uint8_t> is_moved(n, 0);
   std::vector<Index> front;
   for (Index v = 0; v < n; ++v) {
@@ -276,18 +276,9 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
     if (!is_inside) continue;
     const Region& region = regions[std::size_t(common)];
     moves[v] = -(points[v] - region.centre).dot(region.normal) * region.normal;
-    plane_normals[v] = region.normal;
     is_moved[v] = 1;
     front.push_back(v);
   }
-  // a vertex with a face turned over against the plane (by noise along the surface: more than 120 degrees
-  // from its normal, where a crease of worked stone or a CAD model turns by 90) does not follow it: pushing
-  // it towards the plane would push that face into its neighbours
-  const auto faces_the_plane = [&](Index u, const Eigen::Vector3d& normal) {
-    for (Index k = mesh.face_offsets[u]; k < mesh.face_offsets[u + 1]; ++k)
-      if (!(normals[mesh.vertex_faces[k]].dot(normal) > -0.5)) return false;
-    return true;
-  };
   // the filter's waviness, which the plane removed inside, is shared by the vertices beside the region (the
   // foot of a step): they take the mean move of their neighbours one ring in, fading to none over
   // `extension_rings` rings, so that no kink is left at the region's border
@@ -299,11 +290,7 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
       for (Index k = mesh.neighbor_offsets[v]; k < mesh.neighbor_offsets[v + 1]; ++k) {
         const Index u = mesh.neighbors[k];
         if (is_moved[u] || is_constrained[u]) continue;
-        if (counts[u] == 0) {
-          if (!faces_the_plane(u, plane_normals[v])) continue;
-          next.push_back(u);
-          plane_normals[u] = plane_normals[v];
-        }
+        if (counts[u] == 0) next.push_back(u);
         sums[u] += moves[v];
         ++counts[u];
       }
