@@ -11,7 +11,8 @@
 // region departs from a plane, with confidence (two standard errors), by less than the noise in height and
 // by less in angle than the filtered normals already stray from the plane on average, so that the plane
 // cannot turn a normal further from the truth than the filter left it. On a curved base (a cylinder, a
-// sphere, a bust) no region passes, so nothing is faceted.
+// sphere, a bust) no region passes, so nothing is faceted. The vertices just outside a region share the
+// waviness its plane removed (the foot of a step): they follow the plane part of the way.
 
 #include <prominent/core/array_mesh.h>
 
@@ -33,8 +34,9 @@ struct Plane_snap_parameters {
   double growth_angle = 8;  ///< degrees: a face joins a region when its normal is this close to the plane's
   double growth_distance = 3;       ///< ... and its vertices are within this many `noise` of the plane
   std::size_t minimal_faces = 200;  ///< smaller regions are not planes (the test has too little power)
-  /// the vertices of a region go onto its plane, those k rings outside it (k <= extension_rings) move by
-  /// (extension_rings + 1 - k) / (extension_rings + 1) of the mean move of their neighbours one ring in
+  /// the vertices of a region go onto its plane; a vertex k rings outside it (k <= extension_rings) moves
+  /// by (extension_rings + 1 - k) / (extension_rings + 2 - k) of the mean move of its neighbours one ring
+  /// in, so that the move fades linearly to none extension_rings + 1 rings out
   int extension_rings = 3;
   int threads = 0;  ///< 0: TBB's choice, 1: sequential
 };
