@@ -101,7 +101,7 @@ Departure quadric_departure(const std::vector<Index>& vertices, const std::vecto
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d d = (input[vertices[k]] - centre) / scale;
     const double x = d.dot(a), y = d.dot(b);
-    rows[k] << 1, x, y, x * x, x * y, y * y;
+    rows[k] = quadric_monomials(x, y);
     heights[k] = d.dot(normal);
     normal_matrix += rows[k] * rows[k].transpose();
     right += rows[k] * heights[k];
@@ -251,12 +251,7 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
       stray += std::acos(std::clamp(std::abs(normals[f].dot(regions[r].normal)), 0.0, 1.0));
     stray /= double(regions[r].faces.size());
     is_flat[r] = departure.height < parameters.flatness * parameters.noise && departure.slope < stray;
-    if (is_flat[r]) {
-      ++result.number_of_regions;
-      result.number_of_faces += regions[r].faces.size();
-    } else {
-      ++result.number_of_rejected;
-    }
+    ++(is_flat[r] ? result.number_of_regions : result.number_of_rejected);
   }
   if (result.number_of_regions == 0) return result;
   // the vertices whose faces all lie in one flat region go onto its plane

@@ -44,7 +44,6 @@ struct Plane_snap_parameters {
 /// What `snap_planar_regions` did.
 struct Plane_snap_result {
   std::size_t number_of_regions = 0;   ///< regions put onto their plane
-  std::size_t number_of_faces = 0;     ///< faces in them
   std::size_t number_of_snapped = 0;   ///< vertices moved: onto a plane, or beside one
   std::size_t number_of_rejected = 0;  ///< regions grown but found curved by the input
 };

@@ -10,16 +10,11 @@
 
 namespace prominent::internal {
 
-namespace {
-
-/// returns the monomials of the quadric at (x, y).
-Eigen::Matrix<double, 6, 1> monomials(double x, double y) {
+Eigen::Matrix<double, 6, 1> quadric_monomials(double x, double y) {
   Eigen::Matrix<double, 6, 1> row;
   row << 1, x, y, x * x, x * y, y * y;
   return row;
 }
-
-}  // namespace
 
 bool Height_quadric::is_valid() const {
   return std::isfinite(residual) && scale > 0;
@@ -27,7 +22,7 @@ bool Height_quadric::is_valid() const {
 
 double Height_quadric::offset(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d q = axes.transpose() * (p - mean) / scale;
-  return (q.x() - monomials(q.y(), q.z()).dot(coefficients)) * scale;
+  return (q.x() - quadric_monomials(q.y(), q.z()).dot(coefficients)) * scale;
 }
 
 Eigen::Vector3d Height_quadric::projected(const Eigen::Vector3d& p) const {
@@ -60,7 +55,7 @@ Height_quadric fit_height_quadric(const std::vector<Eigen::Vector3d>& points) {
   std::vector<double> heights(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d q = fit.axes.transpose() * (points[k] - fit.mean) / fit.scale;
-    rows[k] = monomials(q.y(), q.z());
+    rows[k] = quadric_monomials(q.y(), q.z());
     heights[k] = q.x();
     normal_matrix += rows[k] * rows[k].transpose();
     right += rows[k] * heights[k];

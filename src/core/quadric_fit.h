@@ -31,6 +31,10 @@ struct Height_quadric {
   Eigen::Vector3d projected(const Eigen::Vector3d& p) const;
 };
 
+/// returns the monomials 1, x, y, x^2, x y, y^2 of the quadric height at (x, y), in the order of
+/// `Height_quadric::coefficients`.
+Eigen::Matrix<double, 6, 1> quadric_monomials(double x, double y);
+
 /// sets `mean` to the mean of `points` (not empty) and `axes` to their principal axes, the columns by
 /// increasing variance (the normal of a surface patch first); returns whether the eigensolver succeeded.
 bool principal_axes(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& mean, Eigen::Matrix3d& axes);
