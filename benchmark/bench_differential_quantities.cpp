@@ -8,6 +8,7 @@
 
 #include "relief_mesh.h"
 
+#include "cli/malloc_tunables.h"
 #include "core/neighborhood.h"
 
 #include <CGAL/Eigen_svd.h>
@@ -15,6 +16,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <map>
 
 namespace {
@@ -86,4 +88,16 @@ BENCHMARK(plain_cgal_jet_fitting)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// the benchmarks run with the command line's malloc settings (src/cli/malloc_tunables.h), so that their
+// timings are those of `prominent`; GLIBC_TUNABLES= (empty) measures glibc's defaults instead
+int main(int argc, char** argv) {
+  prominent::cli::request_malloc_tunables(argv);
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  benchmark::AddCustomContext("GLIBC_TUNABLES",
+                              tunables != nullptr && *tunables != 0 ? tunables : "(none: glibc's defaults)");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -99,18 +99,24 @@ class Move_safety {
   /// intersecting pairs created than removed) or make a face degenerate; sets `is_held_back[i]` for those
   /// and returns how many there were.
   std::size_t apply(std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& proposed,
-                    std::vector<std::uint8_t>& is_held_back) const {
+                    std::vector<std::uint8_t>& is_held_back) {
     const std::size_t n = flat_.size(), m = flat_.triangles.size();
-    std::vector<std::uint8_t> is_dirty(m, 0);
+    // the scratch arrays are kept from one call to the next: at 1M vertices the pairs' take 40 MB each,
+    // which a fresh allocation would have the kernel map and zero at every call
+    Scratch& scratch = scratch_;
+    std::vector<std::uint8_t>& is_dirty = assigned(scratch.is_dirty, m);
     for (Index f = 0; f < m; ++f)
       for (Index i : flat_.triangles[f])
         if (proposed[i] != points[i]) is_dirty[f] = 1;
     // per face and per candidate pair, the change of its defect from `points` to `proposed`. A pair that
     // does not intersect after the moves changes by -1 or 0, depending on whether it did before: that is
     // only decided (`is_undecided`) for the pairs around a vertex that would otherwise be held back.
-    std::vector<std::int8_t> fold_change(m, 0), pair_change(pairs_.size(), 0);
-    std::vector<std::uint8_t> is_refused(m, 0), is_undecided(pairs_.size(), 0), is_candidate_face(m, 0);
-    std::vector<int> score(n, 0);
+    std::vector<std::int8_t>& fold_change = assigned(scratch.fold_change, m);
+    std::vector<std::int8_t>& pair_change = assigned(scratch.pair_change, pairs_.size());
+    std::vector<std::uint8_t>& is_refused = assigned(scratch.is_refused, m);
+    std::vector<std::uint8_t>& is_undecided = assigned(scratch.is_undecided, pairs_.size());
+    std::vector<std::uint8_t>& is_candidate_face = assigned(scratch.is_candidate_face, m);
+    std::vector<int>& score = assigned(scratch.score, n);
     const auto is_moving = [&](Index i) { return proposed[i] != points[i]; };
     const auto update_scores = [&] {
       std::fill(score.begin(), score.end(), 0);
@@ -320,7 +326,20 @@ class Move_safety {
 
   const Array_mesh& flat_;
   int threads_;
+  // the working arrays of `apply`, per face, per candidate pair or per vertex
+  struct Scratch {
+    std::vector<std::uint8_t> is_dirty, is_refused, is_undecided, is_candidate_face;
+    std::vector<std::int8_t> fold_change, pair_change;
+    std::vector<int> score;
+  };
+  template <typename T>
+  static std::vector<T>& assigned(std::vector<T>& values, std::size_t size) {
+    values.assign(size, T(0));
+    return values;
+  }
+
   std::vector<Index> pair_offsets_, pairs_;
+  Scratch scratch_;
   std::vector<Eigen::Vector3d> reference_normals_;  ///< unit face normals of the input of the run
   std::vector<CGAL::Orientation> reference_orientations_;
   std::vector<Eigen::Vector3d> surface_normals_;  // per face: the mollified input normal
