@@ -819,6 +819,36 @@ TEST(EnhanceRelief, SparseOutliersAreMovedOntoTheSurfaceBeforeTheFilter) {
   }
 }
 
+TEST(EnhanceRelief, SpikesOnACleanScanAreMovedAndTheReliefIsNot) {
+  // a scan without measurable noise is not filtered, but its spikes (0.2 % of the vertices, 2-4 l off) are
+  // moved, measured against `quiet_outlier_noise` instead of the noise estimate (which reads about 0): at
+  // 0.05 l (the quiet level itself) a vertex of a clean relief moved by 0.35 l
+  const auto spiky = prominent::synthetic::generate_relief(
+      prominent::synthetic::validation_family("plane_outliers", 8000, 0, 1));
+  const auto outliers = std::count(spiky.is_outlier.begin(), spiky.is_outlier.end(), 1);
+  ASSERT_GT(outliers, 8);
+  Mesh with = relief_mesh(spiky, spiky.input_positions), without = with;
+  const auto result = prominent::enhance_relief(with, np::number_of_threads(2));
+  prominent::enhance_relief(without, np::number_of_threads(2).outlier_threshold(0));
+  EXPECT_LT(result.scan.noise, prominent::Noise_adapted_scales::quiet_noise);
+  EXPECT_EQ(result.bilateral.iterations, 0);
+  EXPECT_GE(double(result.number_of_outliers), 0.7 * double(outliers));
+  EXPECT_LE(double(result.number_of_outliers), 1.3 * double(outliers));
+  const double error = mean_normal_error(with, spiky.clean_positions),
+               error_without = mean_normal_error(without, spiky.clean_positions);
+  EXPECT_LT(error, 0.4 * error_without) << error << " against " << error_without << " degrees";  // 0.21, 0.68
+  // clean reliefs without spikes, of the step and ridge profiles: nothing moves
+  for (const char* family : {"plane_raised_tanh", "plane_incised_ramp", "plane_raised_ridges"}) {
+    SCOPED_TRACE(family);
+    const auto relief =
+        prominent::synthetic::generate_relief(prominent::synthetic::validation_family(family, 8000, 0, 1));
+    Mesh mesh = relief_mesh(relief, relief.input_positions);
+    const Mesh input = mesh;
+    EXPECT_EQ(prominent::enhance_relief(mesh, np::number_of_threads(2)).number_of_outliers, 0u);
+    for (Vertex v : mesh.vertices()) EXPECT_EQ(mesh.point(v), input.point(v));
+  }
+}
+
 /// the mean angle (degrees) between the normals of neighbouring faces of `mesh` over the edges whose two
 /// faces' vertices all lie more than `margin` from the relief's motif (the flat ground).
 double ground_roughness(const Mesh& mesh, const prominent::synthetic::Relief& relief, double margin) {

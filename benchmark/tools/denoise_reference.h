@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -27,6 +29,13 @@ Eigen::Vector3d to_eigen(const Point& p) {
   return {p.x(), p.y(), p.z()};
 }
 
+/// The flat roughness split by where the flat edges lie: beside the relief (a face touches a vertex of an
+/// edge that is not flat in the truth) or away from it (4 face rings or more from such a face).
+struct Roughness_bands {
+  double share_beside = 0, truth_beside = 0, beside = 0;  ///< share of the flat edges, truth's and the mesh's
+  double share_away = 0, truth_away = 0, away = 0;        ///< the same, away from the relief
+};
+
 /// The clean surface a result is scored against: its mesh (same faces as the input) and a distance tree.
 class Reference {
  public:
@@ -39,11 +48,38 @@ class Reference {
           CGAL::squared_distance(clean_.point(clean_.vertex(e, 0)), clean_.point(clean_.vertex(e, 1))));
     mean_edge_length_ = sum / double(clean_.number_of_edges());
     for (auto f : clean_.faces()) normals_.push_back(face_normal(clean_, f));
+    std::vector<std::size_t> relief_vertices;  // the vertices of the edges that are not flat
     for (auto e : clean_.edges()) {
       if (clean_.is_border(e)) continue;
       const auto h = clean_.halfedge(e);
       const std::size_t a = std::size_t(clean_.face(h)), b = std::size_t(clean_.face(clean_.opposite(h)));
-      if (angle(normals_[a], normals_[b]) < flat_angle) flat_pairs_.emplace_back(a, b);
+      if (angle(normals_[a], normals_[b]) < flat_angle) {
+        flat_pairs_.emplace_back(a, b);
+      } else {
+        relief_vertices.push_back(std::size_t(clean_.source(h)));
+        relief_vertices.push_back(std::size_t(clean_.target(h)));
+      }
+    }
+    // the faces touching the relief, and each face's rings from them
+    std::vector<std::uint8_t> is_relief_vertex(clean_.number_of_vertices(), 0);
+    for (std::size_t v : relief_vertices) is_relief_vertex[v] = 1;
+    face_rings_.assign(clean_.number_of_faces(), std::numeric_limits<int>::max());
+    std::vector<std::size_t> front;
+    for (auto f : clean_.faces())
+      for (auto v : clean_.vertices_around_face(clean_.halfedge(f)))
+        if (is_relief_vertex[std::size_t(v)] && face_rings_[std::size_t(f)] != 0) {
+          face_rings_[std::size_t(f)] = 0;
+          front.push_back(std::size_t(f));
+        }
+    for (int ring = 1; !front.empty(); ++ring) {
+      std::vector<std::size_t> next;
+      for (std::size_t f : front)
+        for (auto g : clean_.faces_around_face(clean_.halfedge(Mesh::Face_index(Mesh::size_type(f)))))
+          if (g != Mesh::null_face() && face_rings_[std::size_t(g)] > ring) {
+            face_rings_[std::size_t(g)] = ring;
+            next.push_back(std::size_t(g));
+          }
+      front.swap(next);
     }
   }
 
@@ -56,6 +92,29 @@ class Reference {
   }
   /// the same of the clean surface.
   double clean_flat_roughness() const { return mean_angle(normals_); }
+
+  /// the flat roughness of `mesh` and of the truth beside the relief and away from it (`Roughness_bands`).
+  Roughness_bands flat_roughness_bands(const Mesh& mesh) const {
+    std::vector<Eigen::Vector3d> normals;
+    for (auto f : mesh.faces()) normals.push_back(face_normal(mesh, f));
+    Roughness_bands bands;
+    std::size_t beside = 0, away = 0;
+    for (const auto& [a, b] : flat_pairs_) {
+      const int rings = std::min(face_rings_[a], face_rings_[b]);
+      const double ours = angle(normals[a], normals[b]), truth = angle(normals_[a], normals_[b]);
+      if (rings == 0) {
+        ++beside, bands.beside += ours, bands.truth_beside += truth;
+      } else if (rings >= 4) {
+        ++away, bands.away += ours, bands.truth_away += truth;
+      }
+    }
+    const double all = double(std::max<std::size_t>(flat_pairs_.size(), 1));
+    bands.share_beside = double(beside) / all;
+    bands.share_away = double(away) / all;
+    if (beside > 0) bands.beside /= double(beside), bands.truth_beside /= double(beside);
+    if (away > 0) bands.away /= double(away), bands.truth_away /= double(away);
+    return bands;
+  }
 
   /// mean angle (degrees) between the face normals of `mesh` and the clean ones.
   double normal_error(const Mesh& mesh) const {
@@ -104,6 +163,7 @@ class Reference {
   double mean_edge_length_ = 1;
   std::vector<Eigen::Vector3d> normals_;
   std::vector<std::pair<std::size_t, std::size_t>> flat_pairs_;  ///< neighbouring faces, flat when clean
+  std::vector<int> face_rings_;  ///< per face: face rings from a face touching the relief (0: touching)
 };
 
 }  // namespace prominent::benchmark

@@ -54,6 +54,7 @@
 namespace {
 
 using prominent::benchmark::Reference;
+using prominent::benchmark::Roughness_bands;
 using prominent::benchmark::to_eigen;
 namespace synthetic = prominent::synthetic;
 namespace io = prominent::io;
@@ -424,7 +425,8 @@ struct Ours_overrides {
 Ours_overrides ours_overrides;
 
 /// runs `enhance_relief` at the library's defaults (the full pipeline) on a copy of `c`'s input.
-Score run_defaults(const Case& c, int threads) {
+/// ... and sets `bands`, if given, to the flat roughness of the result beside the relief and away from it.
+Score run_defaults(const Case& c, int threads, Roughness_bands* bands = nullptr) {
   Mesh mesh = c.input;
   const auto start = std::chrono::steady_clock::now();
   const prominent::Enhancement_result result = prominent::enhance_relief(
@@ -438,6 +440,7 @@ Score run_defaults(const Case& c, int threads) {
                 .normal_unguided_spread_factor(ours_overrides.normal_unguided_spread_factor));
   Score s = score(c, mesh, std::to_string(result.bilateral.iterations) + " it.");
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (bands != nullptr) *bands = c.reference->flat_roughness_bands(mesh);
   return s;
 }
 
@@ -452,7 +455,8 @@ struct Validation_row {
   double noise = 0;
   double clean_roughness = 0;  ///< the flat roughness of the truth itself
   Score input, taubin, fleishman, normal_filter, defaults, prominent, prominent_flow;
-  double seconds = 0;  ///< the whole case, baselines included
+  Roughness_bands bands;  ///< of ours, defaults (and of the truth)
+  double seconds = 0;     ///< the whole case, baselines included
 };
 
 /// the baselines and ours, in column order.
@@ -533,7 +537,7 @@ Validation_row evaluate_validation(const std::string& family, double noise, std:
   row.fleishman = cache.get(key, "fleishman", [&] { return best_fleishman(c, threads); });
   row.normal_filter =
       cache.get(key, "normal_filter", [&] { return best_bilateral_normal_filter(c, sweeps); });
-  row.defaults = run_defaults(c, threads);
+  row.defaults = run_defaults(c, threads, &row.bands);
   row.prominent = run_filter(c, Bilateral_filter_kind::prominent, false, threads);
   row.prominent_flow = run_filter(c, Bilateral_filter_kind::prominent, true, threads);
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -594,6 +598,29 @@ void print_validation_seed(const std::vector<Validation_row>& rows, std::uint64_
       std::printf(" %.1f%s |", ratio, ratio <= roughness_tolerance ? "" : " **no**");
     }
     std::printf("\n");
+  }
+  // where ours' flat roughness is: beside the relief, the whole mean may be at most roughness_tolerance
+  // times the truth's only if these edges are at most that over their share
+  std::printf(
+      "\n#### Flat roughness beside the relief and away from it (degrees; ours, defaults)\n\nBeside: the "
+      "flat "
+      "edges with a face touching a vertex of a non-flat edge of the truth; away: 4 face rings or more from "
+      "those. The most beside: the mean the edges beside the relief may have if every other flat edge had "
+      "none (%.1f times the truth's whole mean over their share).\n\n| family | noise | truth, all | ours, "
+      "all | share beside | truth beside | ours beside | the most beside | share away | truth away | ours "
+      "away |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+      roughness_tolerance);
+  for (const Validation_row& r : rows) {
+    const Roughness_bands& b = r.bands;
+    std::printf("| %s | %.2f | %.3f | %.3f | %.0f %% | %.3f | %.3f | %.3f%s | %.0f %% | ", r.family.c_str(),
+                r.noise, r.clean_roughness, r.defaults.roughness, 100 * b.share_beside, b.truth_beside,
+                b.beside, b.share_beside > 0 ? roughness_tolerance * r.clean_roughness / b.share_beside : 0.,
+                b.beside * b.share_beside > roughness_tolerance * r.clean_roughness ? " **over**" : "",
+                100 * b.share_away);
+    if (b.share_away > 0)
+      std::printf("%.4f | %.4f |\n", b.truth_away, b.away);
+    else
+      std::printf("- | - |\n");
   }
   std::printf(
       "\n#### The tuned baselines' parameters and ours' iterations and times\n\n| family | noise | Taubin* | "

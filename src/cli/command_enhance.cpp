@@ -115,12 +115,13 @@ void print_parameters(const Messages& messages, const Enhance_settings& settings
   line << "median edge length l = " << l;
   messages.print(line.str());
   if (settings.outlier_threshold > 0 && settings.bilateral_iterations != 0)
-    messages.print(text(
-        "step 0: outliers: ", result.number_of_outliers, " vertices more than ", settings.outlier_threshold,
-        " x the estimated noise off the quadric through their 2-ring moved onto it",
-        result.scan.noise < Noise_adapted_scales::quiet_noise
-            ? text(" (none looked for: the noise is below ", Noise_adapted_scales::quiet_noise, " l)")
-            : std::string()));
+    messages.print(text("step 0: outliers: ", result.number_of_outliers, " vertices more than ",
+                        settings.outlier_threshold,
+                        result.scan.noise < Noise_adapted_scales::quiet_noise
+                            ? text(" x ", quiet_outlier_noise, " l (the noise is below ",
+                                   Noise_adapted_scales::quiet_noise, " l)")
+                            : std::string(" x the estimated noise"),
+                        " off the quadric through their 2-ring moved onto it"));
   if (result.tangential_iterations > 0)
     messages.print(text("step 0: tangential relaxation, ", result.tangential_iterations, " iteration",
                         result.tangential_iterations == 1 ? "" : "s",

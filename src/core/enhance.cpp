@@ -101,10 +101,11 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
 
   internal::Relief_enhancer enhancer(mesh, is_constrained, settings.threads, settings.do_safety_check, l);
   start = Clock::now();
-  // sparse outliers onto the surface through their 2-ring, before anything averages them in
-  if (is_outlier_step && !is_quiet) {
+  // sparse outliers onto the surface through their 2-ring, before anything averages them in; on a scan
+  // without measurable noise (where the filter does not run) a scanner's spikes too
+  if (is_outlier_step) {
     internal::Outlier_parameters outliers;
-    outliers.noise = result.scan.noise * l;
+    outliers.noise = (is_quiet ? quiet_outlier_noise : result.scan.noise) * l;
     outliers.threshold = settings.outlier_threshold;
     outliers.threads = settings.threads;
     std::vector<Eigen::Vector3d> moved =

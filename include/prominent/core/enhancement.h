@@ -50,6 +50,13 @@ constexpr int automatic_bilateral_iterations = 4;
 constexpr int automatic_tangential_iterations = 1;
 /// the fraction of the way to its 1-ring's centroid a vertex moves in one tangential iteration.
 constexpr double tangential_step = 0.5;
+/// the noise (in l) the outlier step measures offsets against on a scan whose estimated noise is below
+/// `Noise_adapted_scales::quiet_noise`: a spike on a clean scan lies more than `outlier_threshold` times
+/// this off its 2-ring's quadric. 0.15 l is the smallest multiple of 0.05 l that moves no vertex of the
+/// clean validation families of the tuning seed (0.1 l moved a vertex of a clean relief); on the report
+/// seed it moves none either, nor any of the clean real scans but 3 low-valence vertices of the Stanford
+/// dragon (benchmark/RESULTS-enhance.md, "Outliers on clean scans").
+constexpr double quiet_outlier_noise = 0.15;
 /// the flow's iteration limit when it is asked for (`prominent enhance --steps bilateral,flow`).
 constexpr int default_flow_iterations = 5;
 /// the iteration cap of the normal filter's automatic mode.
@@ -103,7 +110,8 @@ struct Enhance_settings {
   /// estimated noise deviations (`Scan_estimates::noise`) off the quadric through its 2-ring, itself left
   /// out, where that quadric fits the 2-ring within 2 deviations and no neighbour lies half as far off its
   /// own quadric to the same side, is moved onto the quadric (through the safety check); 0: no outlier
-  /// step. It runs with step 1, on a scan with measurable noise (as the filter). A crease or a corner is
+  /// step. It runs with step 1; on a scan without measurable noise the deviations are those of
+  /// `quiet_outlier_noise`, so that only spikes move and the relief does not. A crease or a corner is
   /// not an outlier: its vertices lie off their quadrics together. At 6 it moves
   /// none of the four real denoising pairs' vertices and takes the validation set's sparse outliers at
   /// 0.15 l from 3.25 to 2.8 degrees (benchmark/RESULTS-enhance.md, "Outliers").
