@@ -792,24 +792,38 @@ TEST(MoveSafety, UntanglesATangledMeshAndNeverTanglesAnUntangledOne) {
   }
 }
 
-TEST(EnhanceRelief, SparseOutliersAreMovedOntoTheSurfaceBeforeTheFilter) {
-  // 0.2 % of the vertices 2-4 l off a relief with 0.15 l of noise (the validation set's plane_outliers):
-  // the outlier step finds about as many and moves them onto the quadric through their 2-ring, which brings
-  // the filtered result closer to the truth (here 3.39 against 3.74 degrees; at 20 000 vertices 2.79
-  // against 3.25); a crease or a corner with the same noise has none
+/// What the outlier step did on the validation set's plane_outliers (0.2 % of the vertices 2-4 l off) at
+/// `noise`, 8000 vertices: the enhancement's result, the outliers it was given, and the normal error with
+/// and without the step.
+struct Outlier_run {
+  prominent::Enhancement_result result;
+  std::ptrdiff_t outliers = 0;
+  double error = 0, error_without = 0;
+};
+
+Outlier_run run_outliers(double noise) {
   const auto relief = prominent::synthetic::generate_relief(
-      prominent::synthetic::validation_family("plane_outliers", 8000, 0.15, 1));
-  const auto outliers = std::count(relief.is_outlier.begin(), relief.is_outlier.end(), 1);
-  ASSERT_GT(outliers, 8);
+      prominent::synthetic::validation_family("plane_outliers", 8000, noise, 1));
+  Outlier_run run;
+  run.outliers = std::count(relief.is_outlier.begin(), relief.is_outlier.end(), 1);
   Mesh with = relief_mesh(relief, relief.input_positions), without = with;
-  const auto result = prominent::enhance_relief(with, np::number_of_threads(2));
+  run.result = prominent::enhance_relief(with, np::number_of_threads(2));
   const auto off = prominent::enhance_relief(without, np::number_of_threads(2).outlier_threshold(0));
-  EXPECT_GE(double(result.number_of_outliers), 0.7 * double(outliers));
-  EXPECT_LE(double(result.number_of_outliers), 1.3 * double(outliers));
   EXPECT_EQ(off.number_of_outliers, 0u);
-  const double error = mean_normal_error(with, relief.clean_positions),
-               error_without = mean_normal_error(without, relief.clean_positions);
-  EXPECT_LT(error, 0.95 * error_without) << error << " against " << error_without << " degrees";
+  run.error = mean_normal_error(with, relief.clean_positions);
+  run.error_without = mean_normal_error(without, relief.clean_positions);
+  return run;
+}
+
+TEST(EnhanceRelief, SparseOutliersAreMovedOntoTheSurfaceBeforeTheFilter) {
+  // with 0.15 l of noise the outlier step finds about as many outliers as there are and moves them onto the
+  // quadric through their 2-ring, which brings the filtered result closer to the truth (here 3.39 against
+  // 3.74 degrees; at 20 000 vertices 2.79 against 3.25); a crease or a corner with the same noise has none
+  const Outlier_run run = run_outliers(0.15);
+  ASSERT_GT(run.outliers, 8);
+  EXPECT_GE(double(run.result.number_of_outliers), 0.7 * double(run.outliers));
+  EXPECT_LE(double(run.result.number_of_outliers), 1.3 * double(run.outliers));
+  EXPECT_LT(run.error, 0.95 * run.error_without) << run.error << " against " << run.error_without;
   // a crease is not an outlier: its vertices lie off their quadrics together
   for (const auto& height : std::vector<std::function<double(double, double)>>{
            [](double x, double) { return -std::abs(x); },
@@ -820,23 +834,16 @@ TEST(EnhanceRelief, SparseOutliersAreMovedOntoTheSurfaceBeforeTheFilter) {
 }
 
 TEST(EnhanceRelief, SpikesOnACleanScanAreMovedAndTheReliefIsNot) {
-  // a scan without measurable noise is not filtered, but its spikes (0.2 % of the vertices, 2-4 l off) are
-  // moved, measured against `quiet_outlier_noise` instead of the noise estimate (which reads about 0): at
-  // 0.05 l (the quiet level itself) a vertex of a clean relief moved by 0.35 l
-  const auto spiky = prominent::synthetic::generate_relief(
-      prominent::synthetic::validation_family("plane_outliers", 8000, 0, 1));
-  const auto outliers = std::count(spiky.is_outlier.begin(), spiky.is_outlier.end(), 1);
-  ASSERT_GT(outliers, 8);
-  Mesh with = relief_mesh(spiky, spiky.input_positions), without = with;
-  const auto result = prominent::enhance_relief(with, np::number_of_threads(2));
-  prominent::enhance_relief(without, np::number_of_threads(2).outlier_threshold(0));
-  EXPECT_LT(result.scan.noise, prominent::Noise_adapted_scales::quiet_noise);
-  EXPECT_EQ(result.bilateral.iterations, 0);
-  EXPECT_GE(double(result.number_of_outliers), 0.7 * double(outliers));
-  EXPECT_LE(double(result.number_of_outliers), 1.3 * double(outliers));
-  const double error = mean_normal_error(with, spiky.clean_positions),
-               error_without = mean_normal_error(without, spiky.clean_positions);
-  EXPECT_LT(error, 0.4 * error_without) << error << " against " << error_without << " degrees";  // 0.21, 0.68
+  // a scan without measurable noise is not filtered, but its spikes are moved, measured against
+  // `quiet_outlier_noise` instead of the noise estimate (which reads about 0): here 0.21 against 0.68
+  // degrees. At 0.05 l (the quiet level itself) a vertex of a clean relief moved by 0.35 l
+  const Outlier_run run = run_outliers(0);
+  ASSERT_GT(run.outliers, 8);
+  EXPECT_LT(run.result.scan.noise, prominent::Noise_adapted_scales::quiet_noise);
+  EXPECT_EQ(run.result.bilateral.iterations, 0);
+  EXPECT_GE(double(run.result.number_of_outliers), 0.7 * double(run.outliers));
+  EXPECT_LE(double(run.result.number_of_outliers), 1.3 * double(run.outliers));
+  EXPECT_LT(run.error, 0.4 * run.error_without) << run.error << " against " << run.error_without;
   // clean reliefs without spikes, of the step and ridge profiles: nothing moves
   for (const char* family : {"plane_raised_tanh", "plane_incised_ramp", "plane_raised_ridges"}) {
     SCOPED_TRACE(family);
