@@ -602,11 +602,11 @@ void print_validation_seed(const std::vector<Validation_row>& rows, std::uint64_
   // where ours' flat roughness is: beside the relief, the whole mean may be at most roughness_tolerance
   // times the truth's only if these edges are at most that over their share
   std::printf(
-      "\n#### Flat roughness beside the relief and away from it (degrees; ours, defaults)\n\nBeside: the "
-      "flat "
-      "edges with a face touching a vertex of a non-flat edge of the truth; away: 4 face rings or more from "
-      "those. The most beside: the mean the edges beside the relief may have if every other flat edge had "
-      "none (%.1f times the truth's whole mean over their share).\n\n| family | noise | truth, all | ours, "
+      "\n#### Flat roughness beside the relief and away from it (degrees; ours, defaults)\n\n"
+      "Beside: the flat edges with a face touching a vertex of a non-flat edge of the truth; away: 4 face "
+      "rings or more from those. The most beside: the mean the edges beside the relief may have if every "
+      "other flat edge had none (%.1f times the truth's whole mean over their share).\n\n"
+      "| family | noise | truth, all | ours, "
       "all | share beside | truth beside | ours beside | the most beside | share away | truth away | ours "
       "away |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
       roughness_tolerance);

@@ -52,10 +52,10 @@ constexpr int automatic_tangential_iterations = 1;
 constexpr double tangential_step = 0.5;
 /// the noise (in l) the outlier step measures offsets against on a scan whose estimated noise is below
 /// `Noise_adapted_scales::quiet_noise`: a spike on a clean scan lies more than `outlier_threshold` times
-/// this off its 2-ring's quadric. 0.15 l is the smallest multiple of 0.05 l that moves no vertex of the
-/// clean validation families of the tuning seed (0.1 l moved a vertex of a clean relief); on the report
-/// seed it moves none either, nor any of the clean real scans but 3 low-valence vertices of the Stanford
-/// dragon (benchmark/RESULTS-enhance.md, "Outliers on clean scans").
+/// this off its 2-ring's quadric. On the clean validation families of the tuning seed 0.1 l moved a vertex
+/// of a clean relief and 0.15 l none; on the report seed 0.15 l moves none either (0.05 l, the quiet level
+/// itself, moved 4), nor any vertex of the clean real scans but 3 of valence 3-4 on the Stanford dragon
+/// (benchmark/RESULTS-enhance.md, "Outliers on clean scans").
 constexpr double quiet_outlier_noise = 0.15;
 /// the flow's iteration limit when it is asked for (`prominent enhance --steps bilateral,flow`).
 constexpr int default_flow_iterations = 5;
