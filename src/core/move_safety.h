@@ -101,22 +101,21 @@ class Move_safety {
   std::size_t apply(std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& proposed,
                     std::vector<std::uint8_t>& is_held_back) {
     const std::size_t n = flat_.size(), m = flat_.triangles.size();
-    // the scratch arrays are kept from one call to the next: at 1M vertices the pairs' take 40 MB each,
-    // which a fresh allocation would have the kernel map and zero at every call
-    Scratch& scratch = scratch_;
-    std::vector<std::uint8_t>& is_dirty = assigned(scratch.is_dirty, m);
+    // the working arrays are kept from one call to the next: at 1M vertices the per-pair ones take 40 MB
+    // each, which a fresh allocation would have the kernel map and zero at every call
+    std::vector<std::uint8_t>& is_dirty = assigned(scratch_.is_dirty, m);
     for (Index f = 0; f < m; ++f)
       for (Index i : flat_.triangles[f])
         if (proposed[i] != points[i]) is_dirty[f] = 1;
     // per face and per candidate pair, the change of its defect from `points` to `proposed`. A pair that
     // does not intersect after the moves changes by -1 or 0, depending on whether it did before: that is
     // only decided (`is_undecided`) for the pairs around a vertex that would otherwise be held back.
-    std::vector<std::int8_t>& fold_change = assigned(scratch.fold_change, m);
-    std::vector<std::int8_t>& pair_change = assigned(scratch.pair_change, pairs_.size());
-    std::vector<std::uint8_t>& is_refused = assigned(scratch.is_refused, m);
-    std::vector<std::uint8_t>& is_undecided = assigned(scratch.is_undecided, pairs_.size());
-    std::vector<std::uint8_t>& is_candidate_face = assigned(scratch.is_candidate_face, m);
-    std::vector<int>& score = assigned(scratch.score, n);
+    std::vector<std::int8_t>& fold_change = assigned(scratch_.fold_change, m);
+    std::vector<std::int8_t>& pair_change = assigned(scratch_.pair_change, pairs_.size());
+    std::vector<std::uint8_t>& is_refused = assigned(scratch_.is_refused, m);
+    std::vector<std::uint8_t>& is_undecided = assigned(scratch_.is_undecided, pairs_.size());
+    std::vector<std::uint8_t>& is_candidate_face = assigned(scratch_.is_candidate_face, m);
+    std::vector<int>& score = assigned(scratch_.score, n);
     const auto is_moving = [&](Index i) { return proposed[i] != points[i]; };
     const auto update_scores = [&] {
       std::fill(score.begin(), score.end(), 0);
