@@ -1026,6 +1026,54 @@ TEST(PlanarRegions, TheWavinessRemovedInsideIsRemovedBesideTheRegionToo) {
   EXPECT_LT(error(cut), error(wavy));
 }
 
+TEST(PlanarRegions, FacesFoldedOverInAPlaneAreUnfoldedInIt) {
+  // noise along the surface folds faces over, and a filter moving vertices along normals leaves them so:
+  // here a wavy filtered plane with 12 interior vertices pushed 1.3 edge lengths along it, past their
+  // neighbours. The plane step takes the folded faces into the region (they face against the plane, or
+  // are holes in it) and, once the region is on its plane, moves the vertices around them to their
+  // neighbours' centroid in it until none faces against the plane; with no unfolding pass they stay folded.
+  constexpr int cells = 60;
+  constexpr double h = 2.0 / cells, noise = 0.3;
+  const Noisy_patch patch =
+      noisy_patch([](double u, double v) { return Vector3d(u, v, 0); }, cells, noise, 7, 2);
+  const prominent::Array_mesh& clean = patch.clean;
+  std::vector<Vector3d> folded = clean.points;
+  for (auto& p : folded) p.z() += 0.1 * h * std::sin(p.x() / (3 * h)) * std::cos(p.y() / (4 * h));
+  std::size_t pushed = 0;
+  for (prominent::Index v = 0; v < clean.size() && pushed < 12; ++v) {
+    const Vector3d& p = clean.points[v];
+    if (std::abs(p.x()) > 0.7 || std::abs(p.y()) > 0.7 || std::fmod(double(v), 173.) != 0) continue;
+    folded[v].x() += 1.3 * clean.median_edge_length;
+    ++pushed;
+  }
+  const auto count_folded = [&](const std::vector<Vector3d>& points) {
+    std::size_t count = 0;
+    for (prominent::Index f = 0; f < clean.triangles.size(); ++f)
+      count += prominent::face_area_normal(clean, points, f).z() <= 0;
+    return count;
+  };
+  ASSERT_GE(pushed, 8u);
+  ASSERT_GT(count_folded(folded), pushed);
+  prominent::internal::Plane_snap_parameters parameters;
+  parameters.noise = noise * clean.median_edge_length;
+  const std::vector<std::uint8_t> free(clean.size(), 0);
+  std::vector<Vector3d> unfolded = folded, kept = folded;
+  const auto result =
+      prominent::internal::snap_planar_regions(clean, unfolded, patch.input, free, parameters);
+  parameters.unfold_passes = 0;
+  const auto without = prominent::internal::snap_planar_regions(clean, kept, patch.input, free, parameters);
+  EXPECT_EQ(result.number_of_regions, 1u);
+  EXPECT_GE(result.number_of_folded, count_folded(folded) / 2);
+  EXPECT_EQ(result.number_of_still_folded, 0u);
+  EXPECT_EQ(count_folded(unfolded), 0u) << count_folded(folded) << " folded before";
+  EXPECT_GT(count_folded(kept), pushed);
+  // the region's normal for the safety check, on the faces of the region
+  ASSERT_EQ(result.plane_normals.size(), clean.triangles.size());
+  EXPECT_GT(std::count_if(result.plane_normals.begin(), result.plane_normals.end(),
+                          [](const Vector3d& n) { return n.z() > 0.99; }),
+            std::ptrdiff_t(clean.triangles.size() * 8 / 10));
+}
+
 TEST(EnhanceRelief, SafetyCheckHoldsBackMovesThatWouldFlipFaces) {
   // a flow with a huge step along a tilted base normal (vertical moves could not fold a height field) folds
   // the eroded step over itself unless the safety check holds it back

@@ -224,9 +224,14 @@ void print_summary(const Messages& messages, const Enhancement_result& result) {
                         " neighbours per vertex, largest move ", bilateral.largest_move / l, " l, ",
                         bilateral.number_of_held_back, " vertices held back"));
   if (result.number_of_planes > 0 || result.number_of_curved_regions > 0)
-    messages.print(text("planar regions: ", result.number_of_planes, " put onto their plane (",
-                        result.number_of_plane_vertices, " vertices moved), ",
-                        result.number_of_curved_regions, " found curved by the input and left"));
+    messages.print(
+        text("planar regions: ", result.number_of_planes, " put onto their plane (",
+             result.number_of_plane_vertices, " vertices moved), ", result.number_of_curved_regions,
+             " found curved by the input and left",
+             result.number_of_plane_folds > 0
+                 ? text("; ", result.number_of_plane_folds, " faces folded over in them unfolded in ",
+                        "their plane, ", result.number_of_plane_folds_left, " left")
+                 : std::string()));
   const Curvature_flow_result& flow = result.flow;
   if (flow.stop_reason != Flow_stop_reason::not_run)
     messages.print(text("flow: ", flow.iterations,

@@ -188,7 +188,17 @@ Enhancement_result enhance_relief(Array_mesh& mesh, const Enhance_settings& sett
       result.number_of_planes = snapped.number_of_regions;
       result.number_of_plane_vertices = snapped.number_of_snapped;
       result.number_of_curved_regions = snapped.number_of_rejected;
-      if (snapped.number_of_snapped > 0) enhancer.move_to(std::move(planar));
+      result.number_of_plane_folds = snapped.number_of_folded;
+      result.number_of_plane_folds_left = snapped.number_of_still_folded;
+      if (snapped.number_of_snapped > 0) {
+        // inside a region the plane is the surface the faces must face along: the filtered normals of faces
+        // folded over follow the fold, and would count their unfolding as folding them
+        std::vector<Eigen::Vector3d> surface = filter.normals();
+        for (std::size_t f = 0; f < surface.size(); ++f)
+          if (!snapped.plane_normals[f].isZero()) surface[f] = snapped.plane_normals[f];
+        enhancer.set_surface_normals(surface);
+        enhancer.move_to(std::move(planar));
+      }
     }
     result.bilateral.iterations = iterations;
     result.bilateral.filter_scale = parameters.spatial_sigma;

@@ -183,7 +183,8 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
   std::vector<std::int64_t> label(faces, unassigned);
   std::vector<std::int64_t> vertex_stamp(mesh.size(), -1);
   struct Region {
-    std::vector<Index> faces;
+    std::vector<Index> faces;  // grown, then filled
+    std::size_t grown = 0;     // the faces grown
     Eigen::Vector3d centre, normal;
   };
   std::vector<Region> regions;
@@ -211,7 +212,8 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
     std::size_t refit = first_refit;
     for (std::size_t next = 0; next < region.faces.size(); ++next) {
       for (Index g : adjacent[region.faces[next]]) {
-        if (g == no_face || label[g] >= 0 || normals[g].dot(region.normal) <= cosine) continue;
+        // a face folded over by noise along the surface faces against the plane: it joins too, to be unfolded
+        if (g == no_face || label[g] >= 0 || std::abs(normals[g].dot(region.normal)) <= cosine) continue;
         bool is_near = true;
         for (Index v : mesh.triangles[g])
           is_near = is_near && std::abs((points[v] - region.centre).dot(region.normal)) < distance;
@@ -223,7 +225,21 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
         }
       }
     }
-    if (region.faces.size() < parameters.minimal_faces) {
+    // the faces the growth went around whose vertices are all the region's (folded over, or turned by the
+    // noise) are holes in it: filled, and left out of the region's test (`grown`)
+    region.grown = region.faces.size();
+    for (int pass = 0; pass < parameters.fill_passes; ++pass) {
+      const std::size_t size = region.faces.size();
+      for (std::size_t k = 0; k < size; ++k)
+        for (Index g : adjacent[region.faces[k]]) {
+          if (g == no_face || label[g] >= 0) continue;
+          bool is_enclosed = true;
+          for (Index v : mesh.triangles[g]) is_enclosed = is_enclosed && vertex_stamp[v] == attempt;
+          if (is_enclosed) add(g);
+        }
+      if (region.faces.size() == size) break;
+    }
+    if (region.grown < parameters.minimal_faces) {
       for (Index f : region.faces) label[f] = left_over;
       continue;
     }
@@ -247,9 +263,9 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
     // filtered normals already stray from it on average
     const Departure departure = quadric_departure(vertices, input, regions[r].centre, regions[r].normal);
     double stray = 0;
-    for (Index f : regions[r].faces)
-      stray += std::acos(std::clamp(std::abs(normals[f].dot(regions[r].normal)), 0.0, 1.0));
-    stray /= double(regions[r].faces.size());
+    for (std::size_t k = 0; k < regions[r].grown; ++k)
+      stray += std::acos(std::clamp(std::abs(normals[regions[r].faces[k]].dot(regions[r].normal)), 0.0, 1.0));
+    stray /= double(regions[r].grown);
     is_flat[r] = departure.height < parameters.flatness * parameters.noise && departure.slope < stray;
     ++(is_flat[r] ? result.number_of_regions : result.number_of_rejected);
   }
@@ -258,6 +274,7 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
   const std::size_t n = mesh.size();
   std::vector<Eigen::Vector3d> moves(n, Eigen::Vector3d::Zero());
   std::vector<std::uint8_t> is_moved(n, 0);
+  std::vector<std::int64_t> inside_of(n, -1);  // the flat region whose plane the vertex is put on
   std::vector<Index> front;
   for (Index v = 0; v < n; ++v) {
     constexpr std::int64_t none = -1;
@@ -270,6 +287,7 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
     }
     if (!is_inside) continue;
     const Region& region = regions[std::size_t(common)];
+    inside_of[v] = common;
     moves[v] = -(points[v] - region.centre).dot(region.normal) * region.normal;
     is_moved[v] = 1;
     front.push_back(v);
@@ -303,6 +321,61 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
       points[v] += moves[v];
       ++result.number_of_snapped;
     }
+  // faces folded over inside a flat region: noise along the surface turns some to face against the plane,
+  // and no move along the normals undoes that. The region's vertices now lie on its plane, so the folds are
+  // undone in it: each inside vertex of a folded face goes to the centroid of its neighbours, on the plane,
+  // the vertices around the folds still left joining at the next pass
+  const auto is_folded = [&](Index f) {
+    const std::int64_t l = label[f];
+    return l >= 0 && is_flat[std::size_t(l)] &&
+           face_area_normal(mesh, points, f).dot(regions[std::size_t(l)].normal) <= 0;
+  };
+  std::vector<Index> work;
+  std::vector<int> work_stamp(n, -1);
+  for (Index f = 0; f < faces; ++f) {
+    if (!is_folded(f)) continue;
+    ++result.number_of_folded;
+    for (Index v : mesh.triangles[f])
+      if (inside_of[v] >= 0 && work_stamp[v] != 0) {
+        work_stamp[v] = 0;
+        work.push_back(v);
+      }
+  }
+  for (int pass = 1; pass <= parameters.unfold_passes && !work.empty(); ++pass) {
+    for (Index v : work) {
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (Index k = mesh.neighbor_offsets[v]; k < mesh.neighbor_offsets[v + 1]; ++k)
+        centroid += points[mesh.neighbors[k]];
+      centroid /= double(mesh.neighbor_offsets[v + 1] - mesh.neighbor_offsets[v]);
+      const Region& region = regions[std::size_t(inside_of[v])];
+      points[v] = centroid - (centroid - region.centre).dot(region.normal) * region.normal;
+    }
+    // the next pass: the inside vertices of the faces still folded, and their inside neighbours
+    std::vector<Index> moved;
+    moved.swap(work);
+    const auto join = [&](Index u) {
+      if (inside_of[u] >= 0 && work_stamp[u] != pass) {
+        work_stamp[u] = pass;
+        work.push_back(u);
+      }
+    };
+    for (Index v : moved)
+      for (Index k = mesh.face_offsets[v]; k < mesh.face_offsets[v + 1]; ++k) {
+        const Index f = mesh.vertex_faces[k];
+        if (!is_folded(f)) continue;
+        for (Index u : mesh.triangles[f]) {
+          join(u);
+          for (Index j = mesh.neighbor_offsets[u]; j < mesh.neighbor_offsets[u + 1]; ++j)
+            join(mesh.neighbors[j]);
+        }
+      }
+  }
+  for (Index f = 0; f < faces && result.number_of_folded > 0; ++f)
+    if (is_folded(f)) ++result.number_of_still_folded;
+  result.plane_normals.assign(faces, Eigen::Vector3d::Zero());
+  for (Index f = 0; f < faces; ++f)
+    if (label[f] >= 0 && is_flat[std::size_t(label[f])])
+      result.plane_normals[f] = regions[std::size_t(label[f])].normal;
   return result;
 }
 

@@ -38,14 +38,25 @@ struct Plane_snap_parameters {
   /// by (extension_rings + 1 - k) / (extension_rings + 2 - k) of the mean move of its neighbours one ring
   /// in, so that the move fades linearly to none extension_rings + 1 rings out
   int extension_rings = 3;
+  /// passes filling a region's holes: the faces next to it whose vertices are all the region's (folded
+  /// over by noise along the surface, or turned by it beyond `growth_angle`) join it
+  int fill_passes = 3;
+  /// faces folded over inside a flat region are unfolded in its plane by at most this many passes that move
+  /// their inside vertices, and those around them, to their neighbours' centroid (0: left folded)
+  int unfold_passes = 30;
   int threads = 0;  ///< 0: TBB's choice, 1: sequential
 };
 
 /// What `snap_planar_regions` did.
 struct Plane_snap_result {
-  std::size_t number_of_regions = 0;   ///< regions put onto their plane
-  std::size_t number_of_snapped = 0;   ///< vertices moved: onto a plane, or beside one
-  std::size_t number_of_rejected = 0;  ///< regions grown but found curved by the input
+  std::size_t number_of_regions = 0;       ///< regions put onto their plane
+  std::size_t number_of_snapped = 0;       ///< vertices moved: onto a plane, or beside one
+  std::size_t number_of_rejected = 0;      ///< regions grown but found curved by the input
+  std::size_t number_of_folded = 0;        ///< faces of the flat regions facing against their plane
+  std::size_t number_of_still_folded = 0;  ///< ... and those left so by the unfolding
+  /// per face, the normal of the plane of the flat region it belongs to, zero for the others: the surface
+  /// the faces of a region must face along (empty when no region is flat)
+  std::vector<Eigen::Vector3d> plane_normals;
 };
 
 /// moves the vertices of `mesh` at `points` (the filtered surface) inside the planar regions of that

@@ -289,6 +289,9 @@ struct Enhancement_result {
   std::size_t number_of_planes = 0;  ///< regions the plane step put onto their plane
   std::size_t number_of_plane_vertices = 0;  ///< vertices it moved towards a plane
   std::size_t number_of_curved_regions = 0;  ///< regions it grew but the input showed curved
+  /// faces of the flat regions facing against their plane (folded over by noise along the surface), which
+  /// the step unfolds in the plane, and those it left folded (before the safety check)
+  std::size_t number_of_plane_folds = 0, number_of_plane_folds_left = 0;
 };
 
 namespace core {
