@@ -12,7 +12,8 @@
 // by less in angle than the filtered normals already stray from the plane on average, so that the plane
 // cannot turn a normal further from the truth than the filter left it. On a curved base (a cylinder, a
 // sphere, a bust) no region passes, so nothing is faceted. The vertices just outside a region share the
-// waviness its plane removed (the foot of a step): they follow the plane part of the way.
+// waviness its plane removed (the foot of a step): they follow the plane part of the way. Faces that noise
+// along the surface folded over are taken into the region and unfolded in its plane.
 
 #include <prominent/core/array_mesh.h>
 
