@@ -332,14 +332,16 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
   };
   std::vector<Index> work;
   std::vector<int> work_stamp(n, -1);
+  const auto join = [&](Index u, int pass) {  // an inside vertex joins the work of a pass once
+    if (inside_of[u] >= 0 && work_stamp[u] != pass) {
+      work_stamp[u] = pass;
+      work.push_back(u);
+    }
+  };
   for (Index f = 0; f < faces; ++f) {
     if (!is_folded(f)) continue;
     ++result.number_of_folded;
-    for (Index v : mesh.triangles[f])
-      if (inside_of[v] >= 0 && work_stamp[v] != 0) {
-        work_stamp[v] = 0;
-        work.push_back(v);
-      }
+    for (Index v : mesh.triangles[f]) join(v, 0);
   }
   for (int pass = 1; pass <= parameters.unfold_passes && !work.empty(); ++pass) {
     for (Index v : work) {
@@ -353,20 +355,14 @@ Plane_snap_result snap_planar_regions(const Array_mesh& mesh, std::vector<Eigen:
     // the next pass: the inside vertices of the faces still folded, and their inside neighbours
     std::vector<Index> moved;
     moved.swap(work);
-    const auto join = [&](Index u) {
-      if (inside_of[u] >= 0 && work_stamp[u] != pass) {
-        work_stamp[u] = pass;
-        work.push_back(u);
-      }
-    };
     for (Index v : moved)
       for (Index k = mesh.face_offsets[v]; k < mesh.face_offsets[v + 1]; ++k) {
         const Index f = mesh.vertex_faces[k];
         if (!is_folded(f)) continue;
         for (Index u : mesh.triangles[f]) {
-          join(u);
+          join(u, pass);
           for (Index j = mesh.neighbor_offsets[u]; j < mesh.neighbor_offsets[u + 1]; ++j)
-            join(mesh.neighbors[j]);
+            join(mesh.neighbors[j], pass);
         }
       }
   }
